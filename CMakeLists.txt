@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(sphGeoFoamSuite VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+option(SGF_NATIVE "Optimise for the build machine (-march=native)" OFF)
+if(SGF_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Installed inside the tree, as OpenFOAM does (etc/bashrc puts these on PATH).
+set(SGF_PLATFORM "${CMAKE_SOURCE_DIR}/platforms/linux64GccDPInt32Opt")
+set(CMAKE_INSTALL_RPATH "${SGF_PLATFORM}/lib")
+set(CMAKE_BUILD_WITH_INSTALL_RPATH OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+# --- the library: everything under src/ (models register themselves, so it is SHARED) ---
+file(GLOB_RECURSE SGF_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.C")
+add_library(sphGeoFoamLib SHARED ${SGF_SOURCES})
+target_include_directories(sphGeoFoamLib PUBLIC "${CMAKE_SOURCE_DIR}/src" ${HDF5_INCLUDE_DIRS})
+target_link_libraries(sphGeoFoamLib PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
+install(TARGETS sphGeoFoamLib LIBRARY DESTINATION "${SGF_PLATFORM}/lib")
+
+# --- applications: one executable per folder under applications/*/ ---
+file(GLOB SGF_APP_DIRS LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/applications/*/*")
+foreach(appDir ${SGF_APP_DIRS})
+  if(IS_DIRECTORY ${appDir})
+    get_filename_component(app ${appDir} NAME)
+    file(GLOB appSources CONFIGURE_DEPENDS "${appDir}/*.C")
+    if(appSources)
+      add_executable(${app} ${appSources})
+      target_link_libraries(${app} PRIVATE sphGeoFoamLib)
+      install(TARGETS ${app} RUNTIME DESTINATION "${SGF_PLATFORM}/bin")
+    endif()
+  endif()
+endforeach()
+
+# --- tests ---
+option(SGF_TESTS "Build the test suite" ON)
+if(SGF_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

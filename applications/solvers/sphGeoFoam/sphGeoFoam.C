@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphGeoFoam
+
+Description
+    Explicit SPH solver for soils that flow, fail and shake (theory.md). Reads
+    system/controlDict, constant/cloudProperties and the clouds of the start
+    time folder (made by setParticles), advances the cloud and writes time
+    folders that ParaView (case.foam) and foamToVTK read.
+
+Usage
+    sphGeoFoam [-case DIR] [-noFunctionObjects] [-list kernel|constitutive|...]
+\*---------------------------------------------------------------------------*/
+#include "cloud/CaseState.H"
+#include "cloud/SphCloud.H"
+#include "core/args/ArgList.H"
+#include "core/time/Time.H"
+#include "functionObjects/FunctionObject.H"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <omp.h>
+
+using namespace sgf;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool listFamily(const std::string& family) {
+    std::vector<std::string> names;
+    if (family == "kernel") names = Kernel::Registry::names();
+    else if (family == "constitutive") names = ConstitutiveModel::Registry::names();
+    else if (family == "boundary") names = BoundaryModel::Registry::names();
+    else if (family == "integrator") names = Integrator::Registry::names();
+    else if (family == "artificialViscosity") names = ArtificialViscosity::Registry::names();
+    else if (family == "functionObject") names = FunctionObject::Registry::names();
+    else {
+        std::cerr << "-list: unknown family '" << family
+                  << "'. Valid: kernel constitutive boundary integrator artificialViscosity functionObject\n";
+        return false;
+    }
+    for (const auto& n : names) std::cout << n << '\n';
+    return true;
+}
+
+std::string hms(double s) {
+    char b[32];
+    if (s < 0 || s > 1e7) return "--";
+    std::snprintf(b, sizeof b, "%dh%02dm%02ds", int(s / 3600), int(s / 60) % 60, int(s) % 60);
+    return b;
+}
+
+int run(int argc, char** argv) {
+    ArgList args("sphGeoFoam", "SPH solver for soils: granular flow, clays, seismic slopes.",
+                 {{"noFunctionObjects", "", "do not execute functionObjects"},
+                  {"list", "family", "list the models of a family and exit"}});
+    if (!args.parse(argc, argv)) return 0;
+    if (args.found("list")) return listFamily(args.get("list")) ? 0 : 1;
+    args.printBanner();
+
+    Time runTime(args.caseDir());
+    const fs::path caseDir = args.caseDir();
+    std::cout << "Create time: starting from " << runTime.startTimeName() << ", endTime "
+              << runTime.endTime() << "\n";
+    const Dictionary props = Dictionary::fromFile(caseDir / "constant" / "cloudProperties");
+    CaseClouds clouds = readCaseClouds(caseDir, runTime.startTimeName());
+    SphCloud cloud("soil", props, clouds.geometry, clouds.soil, clouds.hasWalls ? &clouds.walls : nullptr);
+    const RestartInfo restart = readRestartInfo(caseDir / runTime.startTimeName());
+    if (restart.found) {
+        runTime.setRestart(restart.value, restart.index, restart.deltaT);
+        cloud.setIntegratorMemory(restart.integratorMemory);
+    }
+    const auto& f = cloud.fields();
+    std::cout << "Cloud soil: " << f.nSoil << " particles, " << f.nWall << " wall particles, "
+              << cloud.dim() << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h() << " m\n"
+              << "Interaction loop: " << cloud.loopVariant() << "\n";
+
+    FunctionObjectContext ctx{caseDir, runTime.startTimeName(), &cloud};
+    const bool fo = !args.found("noFunctionObjects");
+    FunctionObjectList functions(fo ? runTime.controlDict().findDict("functions") : nullptr, ctx);
+    if (functions.size()) {
+        std::cout << "Function objects:";
+        for (const auto& n : functions.names()) std::cout << ' ' << n;
+        std::cout << "\n";
+    }
+    StateWriter writer(runTime, cloud);
+    Time::installSignalHandlers();
+    std::cout << "\nStarting time loop\n" << std::endl;
+
+    const double t0 = runTime.value();
+    long steps = 0;
+    double lastReport = -1e30;
+    std::string limiter;
+    if (f.nSoil > 0) cloud.computeRates(); // rates for the first time step estimate
+    while (runTime.running()) {
+        for (const auto& w : cloud.removeWalls(runTime.value()))
+            std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;
+        const double stable = cloud.stableDeltaT(runTime.maxCo(), limiter);
+        const double dt = runTime.chooseDeltaT(stable);
+        if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
+            std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " ("
+                      << limiter << " limit); consider adjustTimeStep yes\n";
+        cloud.evolve(dt);
+        runTime.increment();
+        ++steps;
+        if (fo) functions.execute(runTime.value(), runTime.timeIndex());
+        if (runTime.writeTime()) {
+            const auto dir = writer.write(runTime);
+            std::cout << "    Writing " << dir.filename().string() << std::endl;
+            for (const auto& old : runTime.recordWrite(dir.filename().string()))
+                fs::remove_all(caseDir / old);
+        }
+        const double clock = runTime.elapsedClock();
+        if (clock - lastReport >= 5.0 || !runTime.running()) {
+            lastReport = clock;
+            const double rate = double(f.nSoil) * steps / std::max(clock, 1e-9);
+            const double frac = (runTime.value() - t0) / std::max(runTime.endTime() - t0, 1e-30);
+            std::printf("Time = %-12s deltaT = %.3e (%s)  particles %zu  %.3g M particle-steps/s  ETA %s\n",
+                        runTime.timeName().c_str(), dt, limiter.c_str(), f.nSoil, rate * 1e-6,
+                        hms(clock * (1 - frac) / std::max(frac, 1e-9)).c_str());
+            std::fflush(stdout);
+        }
+        try {
+            if (runTime.readIfModified())
+                std::cout << "Re-read " << runTime.controlDictPath().string() << ": endTime "
+                          << runTime.endTime() << std::endl;
+        } catch (const InputError& e) {
+            std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
+                      << e.what() << std::endl;
+        }
+        if (Time::signalled() && !runTime.running())
+            std::cout << "Signal received: wrote time " << runTime.timeName() << " and stopping" << std::endl;
+    }
+
+    const double clock = runTime.elapsedClock();
+    const auto& pt = cloud.times();
+    const double total = std::max(clock, 1e-9);
+    std::printf("\nSteps %ld, particles %zu, wall clock %.2f s, %.3g M particle-steps/s (%.3g M per thread)\n",
+                steps, f.nSoil, clock, f.nSoil * double(steps) / total * 1e-6,
+                f.nSoil * double(steps) / total * 1e-6 / omp_get_max_threads());
+    std::printf("Time per phase: neighbour search %.2f s (%ld builds), kernel pairs %.2f s, interactions %.2f s, "
+                "constitutive %.2f s, integration %.2f s, other (output, function objects) %.2f s\n",
+                pt.neighbour, cloud.nNeighbourBuilds(), pt.pairs, pt.interactions, pt.constitutive,
+                pt.integration,
+                clock - pt.neighbour - pt.pairs - pt.interactions - pt.constitutive - pt.integration);
+    std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), clock);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const InputError& e) {
+        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n" << std::endl;
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n" << std::endl;
+        return 1;
+    }
+}

@@ -1,0 +1,85 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Internals of src/caseSetup shared by its .C files: particle candidates
+    before regions, the block lattice, polyMesh cells, regions, walls and
+    the initial stress. Not for use outside src/caseSetup (and its tests).
+\*---------------------------------------------------------------------------*/
+#include "caseSetup/CaseSetup.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sgf::caseSetupDetail {
+
+/// Throw "pos: keyword 'key' in 'scope': msg" (the Dictionary message format).
+[[noreturn]] void failAt(const SourcePos& pos, const std::string& key, const std::string& scope,
+                         const std::string& msg);
+
+/// "(x y z)" with up to 6 significant digits.
+std::string str(const Vec3& v);
+std::string num(double v);
+
+/// Particles before regions: one per lattice point (block cell) or mesh cell.
+struct Candidates {
+    std::vector<Vec3> x;
+    std::vector<double> volume;   ///< cell volume [m^3] (2-D: area [m^2] times 1 m)
+    std::vector<int> zone;        ///< index into zoneNames, -1 = no zone
+    std::vector<int> source;      ///< block index (blocks) or cell index (mesh)
+    std::vector<std::string> zoneNames;
+    std::vector<SourcePos> zonePos; ///< where each zone was named (blocks), for messages
+    double dx = 0;                ///< particle spacing [m]
+    Vec3 latticeRef;              ///< one lattice point (walls line up with it)
+    std::string what;             ///< "block" or "cell" (for messages)
+    std::size_t size() const { return x.size(); }
+};
+
+// ---- BlockLattice.C ----
+/// The lattice of `blocks` over `vertices` (scaled by `scale`). `spacing` > 0 is the
+/// particleSpacing [m] (0: from the divisions). Throws InputError (inverted or
+/// overlapping blocks, inconsistent spacing, bad lists).
+Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double spacing);
+
+// ---- PolyMeshCells.C ----
+struct PolyMeshCells {
+    std::vector<Vec3> centre;
+    std::vector<double> volume;
+    std::vector<int> zone;              ///< -1 = in no cellZone
+    std::vector<std::string> zoneNames;
+    Vec3 lo, hi;                        ///< bounding box of the points
+};
+/// Read the ascii files of <case>/constant/polyMesh (points, faces, owner, neighbour,
+/// cellZones if present); cell centres and volumes by the face-pyramid method.
+PolyMeshCells readPolyMeshCells(const std::filesystem::path& polyMeshDir);
+/// Candidates from the mesh cells (2-D: z = 0, volume = area * 1 m).
+Candidates meshCandidates(const std::filesystem::path& caseDir, const Dictionary& d, int dim,
+                          double scale, double spacing, std::vector<std::string>& notes);
+
+// ---- Regions.C ----
+/// Per-candidate outcome of the regions.
+struct RegionResult {
+    std::vector<char> keep;
+    std::vector<int> material;  ///< index into materialNames (-1: the zone's)
+    std::vector<Vec3> U;
+    std::vector<std::string> materialNames; ///< materials named by regions, in order
+    std::vector<long> count;                ///< particles selected per region
+    std::vector<std::string> regionNames;   ///< "0 box", ...
+};
+RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale);
+
+/// Sub-dictionaries of a list entry `key ( word { ... } word { ... } )`, each
+/// with its entries' real file positions; `types` receives the words.
+std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key,
+                                 std::vector<std::string>& types, std::vector<SourcePos>& typePos);
+
+// ---- Walls.C ----
+/// Wall particles of `walls { ... }` (d may lack it: no walls).
+void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& lattice,
+                double defaultDensity, ParticleSetup& s);
+
+// ---- InitialStress.C ----
+/// sigma of the soil particles from `initialStress` (zero when absent).
+void initialStress(const Dictionary& d, const std::filesystem::path& caseDir, ParticleSetup& s);
+
+} // namespace sgf::caseSetupDetail

@@ -1,0 +1,318 @@
+// Regions (as setFields' regions): shapes that delete particles, give them another
+// material or an initial velocity. Also the list-of-dictionaries reader they use.
+#include "caseSetup/CaseSetupDetail.H"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace sgf::caseSetupDetail {
+
+namespace {
+
+/// Parse `key value;` and `key { ... }` entries from t[i] up to the matching '}'.
+void parseEntries(const TokenList& t, std::size_t& i, Dictionary& out, const Dictionary& owner,
+                  const std::string& listKey, const SourcePos& open) {
+    for (;;) {
+        if (i >= t.size())
+            failAt(open, listKey, owner.scope(), "unbalanced braces: '{' is never closed");
+        const Token& k = t[i];
+        if (k.isPunct('}')) {
+            ++i;
+            return;
+        }
+        if (k.isPunct(';')) {
+            ++i;
+            continue;
+        }
+        if (!(k.isWord() || k.kind == Token::Kind::string))
+            failAt(k.pos, listKey, owner.scope(), "expected a keyword in '" + out.scope() + "', found '" + k.text + "'");
+        for (const auto& e : out.entries())
+            if (e.key == k.text)
+                failAt(k.pos, listKey, owner.scope(),
+                       "duplicate keyword '" + k.text + "' in '" + out.scope() + "' (first at " + e.pos.str() + ")");
+        ++i;
+        if (i < t.size() && t[i].isPunct('{')) {
+            const SourcePos p = t[i].pos;
+            ++i;
+            auto sub = std::make_shared<Dictionary>();
+            sub->setScope(out.scope() + "/" + k.text);
+            sub->setPos(k.pos);
+            parseEntries(t, i, *sub, owner, listKey, p);
+            out.entries().push_back(Dictionary::Entry{k.text, k.pos, {}, sub});
+            continue;
+        }
+        TokenList value;
+        int depth = 0;
+        for (;;) {
+            if (i >= t.size())
+                failAt(k.pos, listKey, owner.scope(), "missing ';' after '" + k.text + "' in '" + out.scope() + "'");
+            const Token& v = t[i];
+            if (depth == 0 && v.isPunct(';')) {
+                ++i;
+                break;
+            }
+            if (depth == 0 && v.isPunct('}'))
+                failAt(value.empty() ? k.pos : value.back().pos, listKey, owner.scope(),
+                       "missing ';' after '" + k.text + "' in '" + out.scope() + "'");
+            if (v.isPunct('(') || v.isPunct('[') || v.isPunct('{')) ++depth;
+            if (v.isPunct(')') || v.isPunct(']') || v.isPunct('}')) --depth;
+            value.push_back(v);
+            ++i;
+        }
+        out.entries().push_back(Dictionary::Entry{k.text, k.pos, std::move(value), nullptr});
+    }
+}
+
+const std::vector<std::string> kShapes = {"box", "cylinder", "sphere", "polygon", "halfSpace"};
+const std::vector<std::string> kActions = {"delete", "material", "setFields"};
+
+struct Region {
+    std::string shape, name;
+    Vec3 a, b;       // box min/max, cylinder p1/p2, sphere centre, halfSpace point/normal
+    double r = 0;
+    std::vector<std::pair<double, double>> poly;
+    double zMin = -1e300, zMax = 1e300;
+    bool invert = false;
+    std::string action, material;
+    bool hasU = false;
+    Vec3 U;
+
+    bool inside(Vec3 x, int dim, double eps) const {
+        if (dim == 2) x.z = 0;
+        if (shape == "box") {
+            for (int e = 0; e < dim; ++e)
+                if (x[e] < a[e] - eps || x[e] > b[e] + eps) return false;
+            return true;
+        }
+        if (shape == "sphere") {
+            Vec3 c = a;
+            if (dim == 2) c.z = 0;
+            return mag(x - c) <= r + eps;
+        }
+        if (shape == "cylinder") {
+            Vec3 p1 = a, p2 = b;
+            if (dim == 2) {
+                p1.z = p2.z = 0;
+                if (mag(p2 - p1) == 0) return mag(x - p1) <= r + eps; // axis along z: a circle
+            }
+            const Vec3 ax = p2 - p1;
+            const double t = dot(x - p1, ax) / mag2(ax);
+            const double L = mag(ax);
+            if (t * L < -eps || t * L > L + eps) return false;
+            return mag(x - p1 - t * ax) <= r + eps;
+        }
+        if (shape == "polygon") {
+            if (dim == 3 && (x.z < zMin - eps || x.z > zMax + eps)) return false;
+            bool in = false;
+            for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+                const auto& pi = poly[i];
+                const auto& pj = poly[j];
+                if ((pi.second > x.y) != (pj.second > x.y) &&
+                    x.x < (pj.first - pi.first) * (x.y - pi.second) / (pj.second - pi.second) + pi.first)
+                    in = !in;
+            }
+            return in;
+        }
+        // halfSpace: the side the normal points to
+        Vec3 p = a;
+        if (dim == 2) p.z = 0;
+        return dot(x - p, b) >= -eps;
+    }
+};
+
+Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos& shapePos, const Dictionary& top,
+                  int dim, double scale, const std::string& name) {
+    Region g;
+    g.shape = shape;
+    g.name = name;
+    if (std::find(kShapes.begin(), kShapes.end(), shape) == kShapes.end()) {
+        const std::string best = closestMatch(shape, kShapes);
+        failAt(shapePos, "regions", top.scope(),
+               "unknown region type '" + shape + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+                   " Valid types: box, cylinder, sphere, polygon, halfSpace");
+    }
+    std::vector<std::string> allowed = {"action", "fields", "invert", "type"};
+    if (shape == "box") allowed.insert(allowed.end(), {"min", "max"});
+    if (shape == "cylinder") allowed.insert(allowed.end(), {"p1", "p2", "radius"});
+    if (shape == "sphere") allowed.insert(allowed.end(), {"centre", "radius"});
+    if (shape == "polygon") allowed.insert(allowed.end(), {"points", "zMin", "zMax"});
+    if (shape == "halfSpace") allowed.insert(allowed.end(), {"point", "normal"});
+    r.checkKeywords(allowed);
+    auto positive = [&](const std::string& k) {
+        const double v = r.get<double>(k);
+        if (!(v > 0)) r.error(k, "expected a positive length, found " + num(v));
+        return v * scale;
+    };
+    if (shape == "box") {
+        g.a = scale * r.get<Vec3>("min");
+        g.b = scale * r.get<Vec3>("max");
+        for (int e = 0; e < dim; ++e)
+            if (g.a[e] > g.b[e]) r.error("max", std::string("max is below min in ") + "xyz"[e]);
+    } else if (shape == "cylinder") {
+        g.a = scale * r.get<Vec3>("p1");
+        g.b = scale * r.get<Vec3>("p2");
+        g.r = positive("radius");
+        if (mag(g.b - g.a) == 0) r.error("p2", "p1 and p2 are the same point: the axis has no length");
+    } else if (shape == "sphere") {
+        g.a = scale * r.get<Vec3>("centre");
+        g.r = positive("radius");
+    } else if (shape == "polygon") {
+        const TokenList& t = r.stream("points");
+        std::size_t i = 0;
+        auto bad = [&](const std::string& m) {
+            failAt(i < t.size() ? t[i].pos : r.keyPos("points"), "points", r.scope(), m);
+        };
+        if (i < t.size() && t[i].isNumber()) ++i; // optional count
+        if (i >= t.size() || !t[i].isPunct('(')) bad("expected a list of points ((x y) (x y) ...)");
+        ++i;
+        while (i < t.size() && !t[i].isPunct(')')) {
+            if (!t[i].isPunct('(')) bad("expected a point (x y), found '" + t[i].text + "'");
+            ++i;
+            std::vector<double> v;
+            while (i < t.size() && t[i].isNumber()) v.push_back(t[i++].number);
+            if (i >= t.size() || !t[i].isPunct(')') || v.size() < 2 || v.size() > 3)
+                bad("wrong list length: expected a point of 2 numbers (x y) (or 3, z ignored)");
+            ++i;
+            g.poly.emplace_back(scale * v[0], scale * v[1]);
+        }
+        if (i >= t.size()) bad("expected ')' closing the list of points");
+        if (t[0].isNumber() && static_cast<std::size_t>(t[0].number) != g.poly.size())
+            failAt(t[0].pos, "points", r.scope(),
+                   "wrong list length: the list says " + t[0].text + " points, found " + std::to_string(g.poly.size()));
+        if (g.poly.size() < 3) r.error("points", "a polygon needs at least 3 points");
+        if (r.found("zMin")) g.zMin = scale * r.get<double>("zMin");
+        if (r.found("zMax")) g.zMax = scale * r.get<double>("zMax");
+    } else {
+        g.a = scale * r.get<Vec3>("point");
+        g.b = r.get<Vec3>("normal");
+        if (dim == 2) g.b.z = 0;
+        if (mag(g.b) == 0) r.error("normal", "the normal is zero" + std::string(dim == 2 ? " in the x-y plane" : ""));
+        g.b = (1.0 / mag(g.b)) * g.b;
+    }
+    g.invert = r.getOrDefault<bool>("invert", false);
+
+    if (!r.found("action"))
+        r.error("", "keyword 'action' is missing: valid actions: delete, material <name>, setFields");
+    const TokenList& at = r.stream("action");
+    if (at.empty() || !at[0].isWord())
+        failAt(r.keyPos("action"), "action", r.scope(), "expected delete, material <name> or setFields");
+    g.action = at[0].text;
+    if (std::find(kActions.begin(), kActions.end(), g.action) == kActions.end()) {
+        const std::string best = closestMatch(g.action, kActions);
+        failAt(at[0].pos, "action", r.scope(),
+               "unknown action '" + g.action + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+                   " Valid actions: delete, material <name>, setFields (with fields { U (..); })");
+    }
+    if (g.action == "material") {
+        if (at.size() != 2 || !(at[1].isWord() || at[1].kind == Token::Kind::string))
+            failAt(at[0].pos, "action", r.scope(), "expected 'material <name>', e.g. 'action material clay;'");
+        g.material = at[1].text;
+    } else if (at.size() != 1) {
+        failAt(at[1].pos, "action", r.scope(), "'" + g.action + "' takes no argument, found '" + at[1].text + "'");
+    }
+    if (r.found("fields")) {
+        if (g.action == "delete") r.error("fields", "fields cannot be set on deleted particles (action delete)");
+        const Dictionary& f = r.subDict("fields");
+        f.checkKeywords({"U"});
+        if (f.found("U")) {
+            g.hasU = true;
+            g.U = f.get<Vec3>("U");
+            if (dim == 2 && g.U.z != 0) f.error("U", "a 2-D case needs U.z = 0");
+        }
+    } else if (g.action == "setFields") {
+        r.error("action", "setFields needs a 'fields { U (..); }' sub-dictionary");
+    }
+    return g;
+}
+
+} // namespace
+
+std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key, std::vector<std::string>& types,
+                                 std::vector<SourcePos>& typePos) {
+    const TokenList& t = d.stream(key);
+    std::vector<Dictionary> out;
+    std::size_t i = 0;
+    auto bad = [&](const std::string& m) {
+        failAt(i < t.size() ? t[i].pos : d.keyPos(key), key, d.scope(), m);
+    };
+    long declared = -1;
+    if (i < t.size() && t[i].isNumber()) declared = static_cast<long>(t[i++].number);
+    if (i >= t.size() || !t[i].isPunct('(')) bad("expected a list ( type { ... } type { ... } )");
+    ++i;
+    while (i < t.size() && !t[i].isPunct(')')) {
+        if (!t[i].isWord()) bad("expected a type word (e.g. box) followed by { ... }, found '" + t[i].text + "'");
+        const Token& w = t[i++];
+        if (i >= t.size() || !t[i].isPunct('{')) bad("expected '{' after '" + w.text + "'");
+        const SourcePos open = t[i].pos;
+        ++i;
+        Dictionary r;
+        r.setScope(key + "/" + w.text + " (" + key + " " + std::to_string(out.size()) + ")");
+        r.setPos(w.pos);
+        parseEntries(t, i, r, d, key, open);
+        types.push_back(w.text);
+        typePos.push_back(w.pos);
+        out.push_back(std::move(r));
+    }
+    if (i >= t.size()) bad("expected ')' closing the list");
+    ++i;
+    if (i != t.size()) bad("nothing after the list");
+    if (declared >= 0 && declared != static_cast<long>(out.size()))
+        failAt(t[0].pos, key, d.scope(),
+               "wrong list length: the list says " + std::to_string(declared) + " elements, found " +
+                   std::to_string(out.size()));
+    return out;
+}
+
+RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale) {
+    RegionResult res;
+    res.keep.assign(c.size(), 1);
+    res.material.assign(c.size(), -1);
+    res.U.assign(c.size(), Vec3{});
+    if (!d.found("regions")) return res;
+
+    std::vector<Region> regions;
+    if (d.isDict("regions")) {
+        const Dictionary& rd = d.subDict("regions");
+        for (const auto& k : rd.keys()) {
+            if (!rd.isDict(k)) rd.error(k, "expected a region sub-dictionary '" + k + " { type box; ... }'");
+            const Dictionary& r = rd.subDict(k);
+            if (!r.found("type")) r.error("", "keyword 'type' is missing (box, cylinder, sphere, polygon, halfSpace)");
+            const std::string type = r.get<std::string>("type");
+            regions.push_back(readRegion(r, type, r.stream("type")[0].pos, d, dim, scale, k + " (" + type + ")"));
+        }
+    } else {
+        std::vector<std::string> types;
+        std::vector<SourcePos> pos;
+        const auto dicts = dictList(d, "regions", types, pos);
+        for (std::size_t k = 0; k < dicts.size(); ++k)
+            regions.push_back(readRegion(dicts[k], types[k], pos[k], d, dim, scale,
+                                         std::to_string(k) + " (" + types[k] + ")"));
+    }
+
+    const double eps = 1e-6 * c.dx;
+    for (const Region& g : regions) {
+        int mi = -1;
+        if (g.action == "material") {
+            auto it = std::find(res.materialNames.begin(), res.materialNames.end(), g.material);
+            mi = static_cast<int>(it - res.materialNames.begin());
+            if (it == res.materialNames.end()) res.materialNames.push_back(g.material);
+        }
+        long n = 0;
+        for (std::size_t p = 0; p < c.size(); ++p) {
+            if (!res.keep[p] || g.inside(c.x[p], dim, eps) == g.invert) continue;
+            ++n;
+            if (g.action == "delete") {
+                res.keep[p] = 0;
+                continue;
+            }
+            if (mi >= 0) res.material[p] = mi;
+            if (g.hasU) res.U[p] = g.U;
+        }
+        res.count.push_back(n);
+        res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material));
+    }
+    return res;
+}
+
+} // namespace sgf::caseSetupDetail

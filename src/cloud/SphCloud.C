@@ -1,0 +1,392 @@
+#include "cloud/SphCloud.H"
+#include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
+#include "submodels/boundaryModels/repulsive/Repulsive.H"
+#include "submodels/boundaryModels/symmetryPlane/SymmetryPlane.H"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace sgf {
+
+namespace {
+double now() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+struct Stopwatch {
+    explicit Stopwatch(double& a) : acc(a), t0(now()) {}
+    double& acc;
+    double t0;
+    ~Stopwatch() { acc += now() - t0; }
+};
+template <class T>
+const std::vector<T>& require(const std::vector<T>* p, std::size_t n, const std::string& what) {
+    if (!p) throw InputError("cloud field '" + what + "' is missing");
+    if (p->size() != n)
+        throw InputError("cloud field '" + what + "' has " + std::to_string(p->size()) +
+                         " values, expected " + std::to_string(n));
+    return *p;
+}
+} // namespace
+
+SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom,
+                   const CloudData& soil, const CloudData* walls)
+    : name_(name), geom_(geom) {
+    props.checkKeywords({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
+                         "artificialViscosity", "gravity", "neighbourSkin", "forceCourant",
+                         "materials", "boundaries"});
+    if (geom_.dim != 2 && geom_.dim != 3) throw InputError("dimension must be 2 or 3");
+    if (!(geom_.spacing > 0)) throw InputError("particle spacing must be positive");
+    const double ratio = props.getOrDefault<double>("smoothingLengthRatio", 1.2);
+    if (!(ratio >= 0.8 && ratio <= 3.0))
+        props.error("smoothingLengthRatio", "expected a ratio h/dx in [0.8, 3]");
+    h_ = ratio * geom_.spacing;
+    kernel_ = Kernel::New(props.subDict("kernel"), geom_.dim, h_);
+    integrator_ = Integrator::New(props.subDict("integrator"));
+    viscosity_ = ArtificialViscosity::New(props.subDict("artificialViscosity"));
+    gravity_ = props.getOrDefault<Vec3>("gravity", Vec3{});
+    skin_ = props.getOrDefault<double>("neighbourSkin", 0.25) * kernel_->cutoff();
+    if (skin_ < 0) props.error("neighbourSkin", "skin must be >= 0");
+    forceCourant_ = props.getOrDefault<double>("forceCourant", 0.25);
+
+    // soil particles
+    const std::size_t n = soil.size();
+    f_.nSoil = n;
+    f_.resize(n);
+    f_.x = soil.positions;
+    f_.m = require(soil.findScalar("mass"), n, "mass");
+    f_.rho = require(soil.findScalar("rho"), n, "rho");
+    const auto& mat = require(soil.findLabel("material"), n, "material");
+    const auto& ids = require(soil.findLabel("origId"), n, "origId");
+    for (std::size_t i = 0; i < n; ++i) {
+        f_.material[i] = static_cast<int>(mat[i]);
+        f_.origId[i] = ids[i];
+        if (f_.material[i] < 0 || f_.material[i] >= static_cast<int>(geom_.materialNames.size()))
+            throw InputError("particle " + std::to_string(i) + " has material index " +
+                             std::to_string(mat[i]) + " outside the material list");
+    }
+    if (auto* U = soil.findVector("U")) f_.v = require(U, n, "U");
+    if (auto* s = soil.findSymmTensor("sigma")) f_.sigma = require(s, n, "sigma");
+    if (auto* d = soil.findVector("displacement")) {
+        require(d, n, "displacement");
+        for (std::size_t i = 0; i < n; ++i) f_.x0[i] = f_.x[i] - (*d)[i];
+    } else {
+        f_.x0 = f_.x;
+    }
+    setupMaterials(props);
+    // model state written with the time folder is restored
+    for (auto& kv : f_.scalarState)
+        if (auto* s = soil.findScalar(kv.first)) kv.second = require(s, n, kv.first);
+    for (auto& kv : f_.tensorState)
+        if (auto* s = soil.findSymmTensor(kv.first)) kv.second = require(s, n, kv.first);
+    setupBoundaries(props, walls);
+    rebuildMembers();
+}
+
+void SphCloud::setupMaterials(const Dictionary& props) {
+    const Dictionary& mats = props.subDict("materials");
+    for (const auto& name : geom_.materialNames) {
+        if (!mats.isDict(name))
+            mats.error("", "no entry for material '" + name + "' used by the particles");
+        Material m;
+        m.name = name;
+        m.model = ConstitutiveModel::New(mats.subDict(name), geom_.dim);
+        m.model->addState(f_);
+        soundSpeed_.push_back(m.model->waveSpeed(m.model->rho0()));
+        materials_.push_back(std::move(m));
+    }
+    f_.addScalar("epsilonP"); // written for every material (zero where elastic)
+}
+
+void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) {
+    const Dictionary empty;
+    const Dictionary* bd = props.findDict("boundaries");
+    const Dictionary& b = bd ? *bd : empty;
+    // walls with particles, by id
+    for (const auto& wname : geom_.wallNames) {
+        if (!b.isDict(wname))
+            b.error("", "no boundary model for wall '" + wname + "' (made by setParticles)");
+        auto model = BoundaryModel::New(b.subDict(wname), wname, geom_.spacing);
+        if (model->kind() == BoundaryKind::symmetry)
+            b.error(wname, "wall '" + wname + "' has particles: use ghostParticles or repulsive");
+        WallPairParams p;
+        p.kind = model->kind();
+        if (auto* g = dynamic_cast<GhostParticles*>(model.get())) {
+            p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); hasGhost_ = true;
+        } else if (auto* r = dynamic_cast<Repulsive*>(model.get())) {
+            p.D = r->D(); p.r0 = r->r0(); p.p1 = r->p1(); p.p2 = r->p2(); hasRepulsive_ = true;
+        }
+        wallParams_.push_back(p);
+        walls_.push_back(std::move(model));
+    }
+    wallRemoved_.assign(walls_.size(), 0);
+    // planes without particles
+    for (const auto& key : b.keys()) {
+        if (std::find(geom_.wallNames.begin(), geom_.wallNames.end(), key) != geom_.wallNames.end())
+            continue;
+        if (!b.isDict(key)) b.error(key, "expected a sub-dictionary for boundary '" + key + "'");
+        auto model = BoundaryModel::New(b.subDict(key), key, geom_.spacing);
+        if (model->kind() != BoundaryKind::symmetry)
+            b.error(key, "boundary '" + key + "' is not a wall made by setParticles (walls: " +
+                             [&] { std::string s; for (auto& w : geom_.wallNames) s += w + " "; return s; }() +
+                             "); only symmetryPlane needs no particles");
+        symmetry_.push_back(std::move(model));
+    }
+    // wall particles
+    if (walls && walls->size() > 0) {
+        const std::size_t nw = walls->size();
+        const auto& wid = require(walls->findLabel("wallId"), nw, "wallId");
+        const auto& wn = require(walls->findVector("wallNormal"), nw, "wallNormal");
+        const auto& wd = require(walls->findScalar("wallDistance"), nw, "wallDistance");
+        const auto& wm = require(walls->findScalar("mass"), nw, "mass");
+        for (std::size_t k = 0; k < nw; ++k) {
+            if (wid[k] < 0 || wid[k] >= static_cast<long>(walls_.size()))
+                throw InputError("wall particle " + std::to_string(k) + " has wallId " +
+                                 std::to_string(wid[k]) + " outside the wall list");
+            const std::size_t i = f_.append(walls->positions[k], wm[k], 0.0, static_cast<int>(wid[k]), -1 - static_cast<long>(k));
+            if (auto* U = walls->findVector("U")) f_.v[i] = (*U)[k];
+            wallNormal_.push_back(wn[k]);
+            wallDistance_.push_back(wd[k]);
+        }
+        f_.nWall = nw;
+        if (auto* ids = walls->findLabel("origId"))
+            for (std::size_t k = 0; k < nw; ++k) f_.origId[f_.nSoil + k] = (*ids)[k];
+    }
+}
+
+void SphCloud::rebuildMembers() {
+    for (auto& m : materials_) m.members.clear();
+    for (std::size_t i = 0; i < f_.nSoil; ++i) materials_[f_.material[i]].members.push_back(static_cast<int>(i));
+}
+
+std::vector<std::string> SphCloud::removeWalls(double time) {
+    std::vector<std::string> removed;
+    std::vector<char> keep(f_.nSoil + f_.nWall, 1);
+    bool any = false;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        if (wallRemoved_[w] || time + 1e-12 < walls_[w]->removeAt()) continue;
+        wallRemoved_[w] = 1;
+        removed.push_back(walls_[w]->name());
+        for (std::size_t k = 0; k < f_.nWall; ++k)
+            if (f_.material[f_.nSoil + k] == static_cast<int>(w)) { keep[f_.nSoil + k] = 0; any = true; }
+    }
+    if (any) {
+        std::vector<Vec3> n2;
+        std::vector<double> d2;
+        for (std::size_t k = 0; k < f_.nWall; ++k)
+            if (keep[f_.nSoil + k]) { n2.push_back(wallNormal_[k]); d2.push_back(wallDistance_[k]); }
+        f_.compact(keep);
+        wallNormal_ = std::move(n2);
+        wallDistance_ = std::move(d2);
+        nl_ = NeighbourList(); // force a rebuild
+    }
+    return removed;
+}
+
+void SphCloud::rebuildImages() {
+    // drop the old images, then mirror soil (and earlier images) near each plane
+    f_.resize(f_.nSoil + f_.nWall);
+    const double reach = kernel_->cutoff() + skin_;
+    for (const auto& sp : symmetry_) {
+        const auto& plane = static_cast<const SymmetryPlane&>(*sp);
+        const std::size_t nNow = f_.size();
+        for (std::size_t s = 0; s < nNow; ++s) {
+            if (s >= f_.nSoil && s < f_.nSoil + f_.nWall) continue; // walls are not mirrored
+            const double d = plane.distance(f_.x[s]);
+            if (d < 0 || d > reach) continue;
+            const std::size_t i = f_.append(plane.reflectPoint(f_.x[s]), f_.m[s], f_.rho[s], f_.material[s], f_.origId[s]);
+            f_.imageSource[i] = static_cast<int>(s);
+            f_.imagePlane[i] = static_cast<int>(&sp - &symmetry_[0]);
+        }
+    }
+}
+
+void SphCloud::refreshImages() {
+    const std::size_t b = f_.nSoil + f_.nWall;
+    for (std::size_t i = b; i < f_.size(); ++i) { // in order: images of images follow their sources
+        const int s = f_.imageSource[i];
+        const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
+        f_.x[i] = plane.reflectPoint(f_.x[s]);
+        f_.v[i] = plane.reflectVector(f_.v[s]);
+        f_.sigma[i] = plane.reflectTensor(f_.sigma[s]);
+        f_.rho[i] = f_.rho[s];
+    }
+}
+
+void SphCloud::computeRates() {
+    {
+        Stopwatch sw(times_.neighbour);
+        if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
+            rebuildImages();
+            nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
+        }
+        refreshImages();
+    }
+    {
+        Stopwatch sw(times_.pairs);
+        kernel_->evaluatePairs(nl_, f_.x, pairs_);
+    }
+    Stopwatch sw(times_.interactions);
+    const long n = static_cast<long>(f_.size());
+    P_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        const double r = f_.rho[i];
+        P_[i] = r > 0 ? (1.0 / (r * r)) * f_.sigma[i] : SymmTensor{};
+    }
+    dispatchInteractions();
+}
+
+void SphCloud::dispatchInteractions() {
+    InteractionInput in;
+    in.h = h_;
+    in.avAlpha = viscosity_->alpha();
+    in.avBeta = viscosity_->beta();
+    in.gravity = gravity_;
+    in.soundSpeed = &soundSpeed_;
+    in.P = &P_;
+    in.walls = &wallParams_;
+    in.wallNormal = &wallNormal_;
+    in.wallDistance = &wallDistance_;
+    in.dMin = 0.5 * geom_.spacing;
+    const bool av = viscosity_->active();
+    const bool g = hasGhost_ && f_.nWall > 0, r = hasRepulsive_ && f_.nWall > 0;
+    const int key = (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
+    switch (key) {
+#define SGF_CASE(D, A, G, R) \
+    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, nl_, pairs_, in); break;
+        SGF_CASE(2, 0, 0, 0) SGF_CASE(2, 0, 0, 1) SGF_CASE(2, 0, 1, 0) SGF_CASE(2, 0, 1, 1)
+        SGF_CASE(2, 1, 0, 0) SGF_CASE(2, 1, 0, 1) SGF_CASE(2, 1, 1, 0) SGF_CASE(2, 1, 1, 1)
+        SGF_CASE(3, 0, 0, 0) SGF_CASE(3, 0, 0, 1) SGF_CASE(3, 0, 1, 0) SGF_CASE(3, 0, 1, 1)
+        SGF_CASE(3, 1, 0, 0) SGF_CASE(3, 1, 0, 1) SGF_CASE(3, 1, 1, 0) SGF_CASE(3, 1, 1, 1)
+#undef SGF_CASE
+    }
+}
+
+std::string SphCloud::loopVariant() const {
+    std::ostringstream s;
+    s << geom_.dim << "-D, viscosity " << (viscosity_->active() ? "on" : "off") << ", ghost walls "
+      << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off")
+      << ", symmetry planes " << symmetry_.size();
+    return s.str();
+}
+
+void SphCloud::kick(double dt) {
+    Stopwatch sw(times_.integration);
+    const long n = static_cast<long>(f_.nSoil);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        f_.v[i] += dt * f_.dvdt[i];
+        f_.rho[i] += dt * f_.drhodt[i];
+    }
+}
+
+void SphCloud::updateStress(double dt) {
+    Stopwatch sw(times_.constitutive);
+    for (auto& m : materials_)
+        if (!m.members.empty()) m.model->correctStress(f_, m.members, dt);
+}
+
+void SphCloud::drift(double dt) {
+    Stopwatch sw(times_.integration);
+    const long n = static_cast<long>(f_.nSoil);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) f_.x[i] += dt * f_.v[i];
+    for (std::size_t k = 0; k < f_.nWall; ++k) {
+        const std::size_t i = f_.nSoil + k;
+        const Vec3& vw = wallParams_[f_.material[i]].velocity;
+        f_.x[i] += dt * vw;
+        f_.v[i] = vw;
+    }
+}
+
+void SphCloud::saveState() {
+    const std::size_t n = f_.nSoil;
+    v0_.assign(f_.v.begin(), f_.v.begin() + n);
+    rho0_.assign(f_.rho.begin(), f_.rho.begin() + n);
+    sigma0_.assign(f_.sigma.begin(), f_.sigma.begin() + n);
+    scalar0_ = f_.scalarState;
+    tensor0_ = f_.tensorState;
+}
+
+void SphCloud::restoreState() {
+    std::copy(v0_.begin(), v0_.end(), f_.v.begin());
+    std::copy(rho0_.begin(), rho0_.end(), f_.rho.begin());
+    std::copy(sigma0_.begin(), sigma0_.end(), f_.sigma.begin());
+    f_.scalarState = scalar0_;
+    f_.tensorState = tensor0_;
+}
+
+void SphCloud::evolve(double dt) { integrator_->step(*this, dt); }
+
+double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
+    double cMax = 0, aMax = 0;
+    const long n = static_cast<long>(f_.nSoil);
+#pragma omp parallel for reduction(max : cMax, aMax) schedule(static)
+    for (long i = 0; i < n; ++i) {
+        cMax = std::max(cMax, soundSpeed_[f_.material[i]] + mag(f_.v[i]));
+        aMax = std::max(aMax, mag(f_.dvdt[i]));
+    }
+    const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;
+    const double dtF = aMax > 0 ? forceCourant_ * std::sqrt(h_ / aMax) : 1e30;
+    limiter = dtC <= dtF ? "Courant" : "force";
+    return std::min(dtC, dtF);
+}
+
+std::size_t SphCloud::nPairs() const {
+    std::size_t s = 0;
+    for (int a : pairs_.nActive) s += a;
+    return s;
+}
+
+double SphCloud::elasticEnergy() const {
+    double e = 0;
+    for (std::size_t i = 0; i < f_.nSoil; ++i) {
+        const auto& el = materials_[f_.material[i]].model->elastic();
+        const SymmTensor& s = f_.sigma[i];
+        const double p = s.tr() / 3.0;
+        const SymmTensor d = dev(s);
+        const double w = p * p / (2.0 * el.K) + ddot(d, d) / (4.0 * el.G);
+        e += w * f_.m[i] / f_.rho[i];
+    }
+    return e;
+}
+
+CloudData SphCloud::soilData() const {
+    CloudData c;
+    c.name = name_;
+    const std::size_t n = f_.nSoil;
+    c.positions.assign(f_.x.begin(), f_.x.begin() + n);
+    std::vector<long> mat(n), ids(n);
+    std::vector<Vec3> disp(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        mat[i] = f_.material[i]; ids[i] = f_.origId[i]; disp[i] = f_.x[i] - f_.x0[i];
+    }
+    c.labelFields = {{"material", mat}, {"origId", ids}};
+    c.scalarFields = {{"rho", std::vector<double>(f_.rho.begin(), f_.rho.begin() + n)},
+                      {"mass", std::vector<double>(f_.m.begin(), f_.m.begin() + n)}};
+    for (const auto& kv : f_.scalarState) c.scalarFields.push_back(kv);
+    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin(), f_.v.begin() + n)}, {"displacement", disp}};
+    c.symmTensorFields = {{"sigma", std::vector<SymmTensor>(f_.sigma.begin(), f_.sigma.begin() + n)}};
+    for (const auto& kv : f_.tensorState) c.symmTensorFields.push_back(kv);
+    return c;
+}
+
+CloudData SphCloud::wallsData() const {
+    CloudData c;
+    c.name = "walls";
+    const std::size_t b = f_.nSoil, n = f_.nWall;
+    c.positions.assign(f_.x.begin() + b, f_.x.begin() + b + n);
+    std::vector<long> wid(n), ids(n);
+    for (std::size_t k = 0; k < n; ++k) { wid[k] = f_.material[b + k]; ids[k] = f_.origId[b + k]; }
+    c.labelFields = {{"wallId", wid}, {"origId", ids}};
+    c.scalarFields = {{"wallDistance", wallDistance_},
+                      {"mass", std::vector<double>(f_.m.begin() + b, f_.m.begin() + b + n)}};
+    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin() + b, f_.v.begin() + b + n)},
+                      {"wallNormal", wallNormal_}};
+    return c;
+}
+
+} // namespace sgf

@@ -1,0 +1,137 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    The particle cloud: soil particles, wall particles and symmetry images, the
+    run-time selected submodels (kernel, integrator, artificial viscosity,
+    per-material constitutive models, boundary models), and the operations the
+    integrator drives. Built from constant/cloudProperties and the clouds of a
+    time folder (lagrangian/<name>, lagrangian/walls).
+
+Usage (constant/cloudProperties)
+    kernel               { type cubicSpline; }
+    smoothingLengthRatio 1.2;
+    integrator           { type leapFrog; }
+    artificialViscosity  { type monaghan; alpha 0.1; beta 0; }
+    gravity              (0 -9.81 0);
+    neighbourSkin        0.25;     // of the support radius
+    forceCourant         0.25;     // dt <= forceCourant sqrt(h/|a|)
+    materials  { sand { type druckerPrager; rho 2650; K 0.7e6; nu 0.3; phi 19.8; } }
+    boundaries { floor { type ghostParticles; } gate { type ghostParticles; removeAt 0.1; } }
+\*---------------------------------------------------------------------------*/
+#include "cloud/Interactions.H"
+#include "core/dictionary/Dictionary.H"
+#include "io/CloudData.H"
+#include "particles/NeighbourList.H"
+#include "particles/ParticleFields.H"
+#include "submodels/artificialViscosity/ArtificialViscosity.H"
+#include "submodels/boundaryModels/BoundaryModel.H"
+#include "submodels/constitutiveModels/ConstitutiveModel.H"
+#include "submodels/integrators/Integrator.H"
+#include "submodels/kernels/Kernel.H"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sgf {
+
+/// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
+struct CloudGeometry {
+    int dim = 2;
+    double spacing = 0;                     ///< particle spacing dx [m]
+    std::vector<std::string> materialNames; ///< material index -> name
+    std::vector<std::string> wallNames;     ///< wall id -> name
+};
+
+/// Wall-clock seconds spent per phase.
+struct PhaseTimes {
+    double neighbour = 0, pairs = 0, interactions = 0, constitutive = 0, integration = 0;
+};
+
+class SphCloud : public IntegrableSystem {
+public:
+    SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom,
+             const CloudData& soil, const CloudData* walls);
+
+    // ---- time stepping ----
+    /// Remove walls whose time has come; returns the names removed.
+    std::vector<std::string> removeWalls(double time);
+    /// One step of the selected integrator.
+    void evolve(double dt);
+    /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); `limiter` says which.
+    double stableDeltaT(double courant, std::string& limiter) const;
+
+    // ---- IntegrableSystem ----
+    void computeRates() override;
+    void kick(double dt) override;
+    void updateStress(double dt) override;
+    void drift(double dt) override;
+    void saveState() override;
+    void restoreState() override;
+
+    // ---- output and restart ----
+    CloudData soilData() const;
+    CloudData wallsData() const;
+    double integratorMemory() const { return integrator_->memory(); }
+    void setIntegratorMemory(double m) { integrator_->setMemory(m); }
+
+    // ---- access ----
+    const std::string& name() const { return name_; }
+    const ParticleFields& fields() const { return f_; }
+    ParticleFields& fields() { return f_; }
+    const CloudGeometry& geometry() const { return geom_; }
+    int dim() const { return geom_.dim; }
+    double h() const { return h_; }
+    const PhaseTimes& times() const { return times_; }
+    long nNeighbourBuilds() const { return nl_.nBuilds(); }
+    std::size_t nPairs() const;
+    /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
+    double elasticEnergy() const;
+    const Vec3& gravity() const { return gravity_; }
+    /// One-line description of the compiled loop variant (for the banner).
+    std::string loopVariant() const;
+
+private:
+    struct Material {
+        std::string name;
+        std::unique_ptr<ConstitutiveModel> model;
+        std::vector<int> members;
+    };
+    void setupMaterials(const Dictionary& props);
+    void setupBoundaries(const Dictionary& props, const CloudData* walls);
+    void rebuildMembers();
+    void rebuildImages();
+    void refreshImages();
+    void dispatchInteractions();
+
+    std::string name_;
+    CloudGeometry geom_;
+    ParticleFields f_;
+    std::unique_ptr<Kernel> kernel_;
+    std::unique_ptr<Integrator> integrator_;
+    std::unique_ptr<ArtificialViscosity> viscosity_;
+    std::vector<Material> materials_;
+    std::vector<double> soundSpeed_; ///< per material
+    std::vector<std::unique_ptr<BoundaryModel>> walls_;      ///< per wall id
+    std::vector<std::unique_ptr<BoundaryModel>> symmetry_;   ///< symmetry planes
+    std::vector<WallPairParams> wallParams_;
+    std::vector<char> wallRemoved_;
+    std::vector<Vec3> wallNormal_;   ///< per wall particle
+    std::vector<double> wallDistance_;
+    std::vector<int> imageCount_;
+    NeighbourList nl_;
+    PairList pairs_;
+    std::vector<SymmTensor> P_;
+    Vec3 gravity_;
+    double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
+    bool hasGhost_ = false, hasRepulsive_ = false;
+    PhaseTimes times_;
+    // saved state for two-stage integrators
+    std::vector<Vec3> v0_;
+    std::vector<double> rho0_;
+    std::vector<SymmTensor> sigma0_;
+    std::map<std::string, std::vector<double>> scalar0_;
+    std::map<std::string, std::vector<SymmTensor>> tensor0_;
+};
+
+} // namespace sgf

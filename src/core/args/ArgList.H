@@ -1,0 +1,43 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Command-line options as OpenFOAM applications take them: -case DIR, -help,
+    -noFunctionObjects, -time RANGE, -latestTime, plus options an application
+    declares. Unknown options are an error listing the valid ones.
+\*---------------------------------------------------------------------------*/
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sgf {
+
+class ArgList {
+public:
+    struct Option {
+        std::string name;  ///< without the dash
+        std::string arg;   ///< argument name ("" for a flag)
+        std::string help;
+    };
+    ArgList(std::string application, std::string description, std::vector<Option> extra = {});
+    /// Parse; prints usage and returns false for -help; throws InputError on bad options.
+    bool parse(int argc, char** argv);
+    bool found(const std::string& opt) const { return values_.count(opt) != 0; }
+    std::string get(const std::string& opt, const std::string& deflt = "") const;
+    const std::filesystem::path& caseDir() const { return case_; }
+    const std::string& application() const { return app_; }
+    std::string usage() const;
+    /// OpenFOAM-style banner with the case, host, date and thread count.
+    void printBanner() const;
+
+private:
+    std::string app_, description_;
+    std::vector<Option> options_;
+    std::map<std::string, std::string> values_;
+    std::filesystem::path case_ = ".";
+};
+
+/// Parse "-time" ranges: "0.1", "0:0.5", ":0.5", "0.2:", "0.1,0.3". True when t is selected.
+bool timeSelected(const std::string& range, double t);
+
+} // namespace sgf

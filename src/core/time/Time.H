@@ -1,0 +1,98 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Run control from system/controlDict, with OpenFOAM's semantics:
+        startFrom  startTime | latestTime | firstTime;   startTime 0;
+        stopAt     endTime | writeNow | noWriteNow | nextWrite;   endTime 1;
+        deltaT 1e-5;  adjustTimeStep yes;  maxCo 0.3;  maxDeltaT 1;
+        writeControl timeStep | runTime | adjustableRunTime | clockTime | cpuTime;
+        writeInterval 0.05;  purgeWrite 0;
+        writeFormat ascii | binary;  writePrecision 6;  timePrecision 6;
+        runTimeModifiable yes;       // controlDict re-read when it changes
+        functions { ... }
+    SIGINT/SIGTERM request "write now and stop" (checked every step).
+\*---------------------------------------------------------------------------*/
+#include "core/dictionary/Dictionary.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sgf {
+
+class Time {
+public:
+    enum class WriteControl { timeStep, runTime, adjustableRunTime, clockTime, cpuTime };
+    enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
+
+    /// Reads system/controlDict and chooses the start time folder.
+    explicit Time(const std::filesystem::path& caseDir);
+
+    const std::filesystem::path& caseDir() const { return caseDir_; }
+    const Dictionary& controlDict() const { return controlDict_; }
+    std::filesystem::path controlDictPath() const { return caseDir_ / "system" / "controlDict"; }
+
+    double value() const { return time_; }
+    long timeIndex() const { return index_; }
+    double deltaT() const { return deltaT_; }
+    double endTime() const { return endTime_; }
+    double startTime() const { return startTime_; }
+    const std::string& startTimeName() const { return startTimeName_; }
+    std::string timeName() const { return timeName(time_); }
+    std::string timeName(double t) const;
+
+    bool adjustTimeStep() const { return adjustTimeStep_; }
+    double maxCo() const { return maxCo_; }
+    bool binary() const { return binary_; }
+    int writePrecision() const { return writePrecision_; }
+    const std::string& outputFormat() const { return outputFormat_; } ///< foam | hdf5 | both
+
+    /// Restore time, index and step from a restart (uniform/time).
+    void setRestart(double t, long index, double dt);
+
+    /// Choose the next step: `stable` from the cloud; honours maxDeltaT, deltaT when not
+    /// adjusting, and the next write time for adjustableRunTime. Returns the step.
+    double chooseDeltaT(double stable);
+    /// Advance the time by the chosen step; decides whether this is a write time.
+    void increment();
+    /// True while the run should continue.
+    bool running() const;
+    /// True when the state should be written after this step.
+    bool writeTime() const { return writeTime_; }
+    /// Signals, stopAt writeNow/noWriteNow edits: ask to stop (writing or not).
+    void requestStop(bool write);
+    bool stopRequested() const { return stopNow_; }
+
+    /// Re-read controlDict if it changed on disk (runTimeModifiable); returns true if re-read.
+    bool readIfModified();
+    /// Time folders written by this run (for purgeWrite); returns folders to delete.
+    std::vector<std::string> recordWrite(const std::string& name);
+
+    double elapsedClock() const;
+    double elapsedCpu() const;
+
+    /// Install SIGINT/SIGTERM handlers that call requestStop(true) at the next step.
+    static void installSignalHandlers();
+    static bool signalled();
+
+private:
+    void read();
+    std::filesystem::path caseDir_;
+    Dictionary controlDict_;
+    std::filesystem::file_time_type controlDictStamp_;
+    double time_ = 0, startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaTRequested_ = 0;
+    double maxCo_ = 0.3, maxDeltaT_ = 1e30, writeInterval_ = 1;
+    long index_ = 0, startIndex_ = 0;
+    std::string startTimeName_;
+    WriteControl writeControl_ = WriteControl::timeStep;
+    StopAt stopAt_ = StopAt::endTime;
+    bool adjustTimeStep_ = false, runTimeModifiable_ = true, binary_ = false;
+    int writePrecision_ = 6, timePrecision_ = 6, purgeWrite_ = 0;
+    std::string outputFormat_ = "foam";
+    bool writeTime_ = false, stopNow_ = false, stopWrite_ = true;
+    long lastWriteSlot_ = 0;
+    double clock0_ = 0, cpu0_ = 0, lastCheck_ = 0;
+    std::vector<std::string> written_;
+};
+
+} // namespace sgf

@@ -1,0 +1,49 @@
+#include "functionObjects/FunctionObject.H"
+
+namespace sgf {
+
+FunctionObject::FunctionObject(const std::string& name, const Dictionary& d,
+                               const FunctionObjectContext& ctx)
+    : name_(name), ctx_(ctx), interval_(d.getOrDefault<long>("executeInterval", 1)) {
+    if (interval_ < 1) d.error("executeInterval", "executeInterval must be >= 1");
+}
+
+std::vector<std::string> FunctionObject::commonKeywords() {
+    return {"type", "executeInterval", "enabled", "executeControl", "writeControl", "writeInterval", "libs"};
+}
+
+void FunctionObject::operator()(double time, long index) {
+    if (index % interval_ == 0) execute(time);
+}
+
+std::ofstream& FunctionObject::open(const std::string& file, const std::vector<std::string>& header) {
+    const auto dir = ctx_.caseDir / "postProcessing" / name_ / ctx_.startTimeName;
+    std::filesystem::create_directories(dir);
+    out_.open(dir / (file + ".dat"));
+    if (!out_) throw RunError("cannot write " + (dir / (file + ".dat")).string());
+    for (const auto& h : header) out_ << "# " << h << '\n';
+    out_.precision(8);
+    return out_;
+}
+
+FunctionObjectList::FunctionObjectList(const Dictionary* functions, const FunctionObjectContext& ctx) {
+    if (!functions) return;
+    for (const auto& key : functions->keys()) {
+        if (!functions->isDict(key)) continue; // e.g. #includeFunc results or plain settings
+        const Dictionary& d = functions->subDict(key);
+        if (!d.getOrDefault<bool>("enabled", true)) continue;
+        list_.push_back(FunctionObject::Registry::lookup(d, "function object")(key, d, ctx));
+    }
+}
+
+void FunctionObjectList::execute(double time, long index) {
+    for (auto& f : list_) (*f)(time, index);
+}
+
+std::vector<std::string> FunctionObjectList::names() const {
+    std::vector<std::string> n;
+    for (const auto& f : list_) n.push_back(f->name());
+    return n;
+}
+
+} // namespace sgf

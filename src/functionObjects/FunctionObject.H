@@ -1,0 +1,74 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Function objects of system/controlDict `functions { }`, run after every
+    step (or every executeInterval steps). Each writes
+    postProcessing/<name>/<startTime>/<file>.dat: `#`-commented header, then
+    columns of time and values, as OpenFOAM's function objects do.
+
+Usage
+    functions
+    {
+        info   { type cloudInfo; executeInterval 10; }
+        front  { type runout; axis (1 0 0); origin (0 0 0); }
+    }
+
+    | keyword         | meaning                          | default |
+    | type            | cloudInfo, runout                | -       |
+    | executeInterval | run every N steps                | 1       |
+    | enabled         | switch off without deleting      | yes     |
+\*---------------------------------------------------------------------------*/
+#include "core/dictionary/Dictionary.H"
+#include "core/selection/Registry.H"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sgf {
+
+class SphCloud;
+
+struct FunctionObjectContext {
+    std::filesystem::path caseDir;
+    std::string startTimeName;
+    const SphCloud* cloud = nullptr;
+};
+
+class FunctionObject {
+public:
+    using Registry = sgf::Registry<FunctionObject, const std::string&, const Dictionary&,
+                                   const FunctionObjectContext&>;
+    FunctionObject(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx);
+    virtual ~FunctionObject() = default;
+    const std::string& name() const { return name_; }
+    /// Called after every step; runs execute() every executeInterval steps.
+    void operator()(double time, long index);
+    virtual void execute(double time) = 0;
+    /// Keywords every function object accepts.
+    static std::vector<std::string> commonKeywords();
+
+protected:
+    /// Open postProcessing/<name>/<startTime>/<file>.dat and write the header lines.
+    std::ofstream& open(const std::string& file, const std::vector<std::string>& header);
+    std::string name_;
+    FunctionObjectContext ctx_;
+    long interval_;
+    std::ofstream out_;
+};
+
+class FunctionObjectList {
+public:
+    /// Build from the `functions` dictionary (absent or disabled: empty).
+    FunctionObjectList(const Dictionary* functions, const FunctionObjectContext& ctx);
+    void execute(double time, long index);
+    std::size_t size() const { return list_.size(); }
+    std::vector<std::string> names() const;
+
+private:
+    std::vector<std::unique_ptr<FunctionObject>> list_;
+};
+
+} // namespace sgf

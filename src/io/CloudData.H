@@ -1,0 +1,42 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    The on-disk view of one particle cloud at one time: positions and named
+    fields of four kinds, in a fixed order. Writers (OpenFOAM lagrangian
+    ascii/binary, HDF5+XDMF) and readers (restart, probeHistories) speak it.
+\*---------------------------------------------------------------------------*/
+#include "core/primitives/Vec3.H"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sgf {
+
+struct CloudData {
+    std::string name; ///< cloud name, e.g. "soil"; folder lagrangian/<name>
+    std::vector<Vec3> positions;
+    std::vector<std::pair<std::string, std::vector<long>>> labelFields;
+    std::vector<std::pair<std::string, std::vector<double>>> scalarFields;
+    std::vector<std::pair<std::string, std::vector<Vec3>>> vectorFields;
+    std::vector<std::pair<std::string, std::vector<SymmTensor>>> symmTensorFields;
+
+    std::size_t size() const { return positions.size(); }
+
+    const std::vector<long>* findLabel(const std::string& n) const { return find(labelFields, n); }
+    const std::vector<double>* findScalar(const std::string& n) const { return find(scalarFields, n); }
+    const std::vector<Vec3>* findVector(const std::string& n) const { return find(vectorFields, n); }
+    const std::vector<SymmTensor>* findSymmTensor(const std::string& n) const {
+        return find(symmTensorFields, n);
+    }
+
+private:
+    template <class V>
+    static const typename V::value_type::second_type* find(const V& v, const std::string& n) {
+        for (const auto& p : v)
+            if (p.first == n) return &p.second;
+        return nullptr;
+    }
+};
+
+} // namespace sgf

@@ -1,0 +1,125 @@
+#include "particles/NeighbourList.H"
+
+#include <algorithm>
+#include <cmath>
+#include <omp.h>
+
+namespace sgf {
+
+bool NeighbourList::needsRebuild(const std::vector<Vec3>& x, std::size_t nCheck) const {
+    if (nBuilds_ == 0 || nCheck > xAtBuild_.size() || nCheck > x.size()) return true;
+    const double lim2 = 0.25 * skin_ * skin_;
+    const long n = static_cast<long>(nCheck);
+    int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static)
+    for (long i = 0; i < n; ++i) moved |= mag2(x[i] - xAtBuild_[i]) > lim2;
+    return moved != 0;
+}
+
+void NeighbourList::build(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff,
+                          double skin, int dim) {
+    nCentres_ = nCentres; cutoff_ = cutoff; skin_ = skin; dim_ = dim;
+    if (dim == 2) buildImpl<2>(x); else buildImpl<3>(x);
+    xAtBuild_ = x;
+    ++nBuilds_;
+}
+
+template <int D>
+void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
+    const std::size_t n = x.size();
+    const double rc = cutoff_ + skin_, rc2 = rc * rc;
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto& p : x)
+        for (int d = 0; d < D; ++d) { lo[d] = std::min(lo[d], p[d]); hi[d] = std::max(hi[d], p[d]); }
+    long nc[3] = {1, 1, 1};
+    for (int d = 0; d < D; ++d) nc[d] = std::max(1L, static_cast<long>((hi[d] - lo[d]) / rc) + 1);
+    const long nCells = nc[0] * nc[1] * nc[2];
+
+    // counting sort of particles into cells (stable: increasing index within a cell)
+    std::vector<long> cellOf(n);
+    std::vector<std::size_t> cellStart(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        long c[3] = {0, 0, 0};
+        for (int d = 0; d < D; ++d)
+            c[d] = std::min(nc[d] - 1, static_cast<long>((x[i][d] - lo[d]) / rc));
+        cellOf[i] = (c[2] * nc[1] + c[1]) * nc[0] + c[0];
+        ++cellStart[cellOf[i] + 1];
+    }
+    for (long c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
+    std::vector<int> sorted(n);
+    {
+        std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) sorted[fill[cellOf[i]]++] = static_cast<int>(i);
+    }
+
+    // per-thread chunks of centres, concatenated afterwards
+    const int nThreads = omp_get_max_threads();
+    std::vector<std::vector<int>> chunkCand(nThreads);
+    std::vector<std::vector<std::size_t>> chunkCount(nThreads);
+    const long nCen = static_cast<long>(nCentres_);
+#pragma omp parallel num_threads(nThreads)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const long b = nCen * t / nt, e = nCen * (t + 1) / nt;
+        auto& cand = chunkCand[t];
+        auto& cnt = chunkCount[t];
+        cnt.assign(e - b, 0);
+        cand.reserve((e - b) * (D == 2 ? 24 : 64));
+        for (long i = b; i < e; ++i) {
+            const Vec3 xi = x[i];
+            const long ci = cellOf[i];
+            const long cx = ci % nc[0], cy = (ci / nc[0]) % nc[1], cz = ci / (nc[0] * nc[1]);
+            const std::size_t start = cand.size();
+            for (long dz = (D == 3 ? -1 : 0); dz <= (D == 3 ? 1 : 0); ++dz) {
+                const long z = cz + dz;
+                if (z < 0 || z >= nc[2]) continue;
+                for (long dy = -1; dy <= 1; ++dy) {
+                    const long y = cy + dy;
+                    if (y < 0 || y >= nc[1]) continue;
+                    for (long dx = -1; dx <= 1; ++dx) {
+                        const long xx = cx + dx;
+                        if (xx < 0 || xx >= nc[0]) continue;
+                        const long c = (z * nc[1] + y) * nc[0] + xx;
+                        for (std::size_t k = cellStart[c]; k < cellStart[c + 1]; ++k) {
+                            const int j = sorted[k];
+                            if (j == i) continue;
+                            const Vec3 r = xi - x[j];
+                            double r2 = r.x * r.x + r.y * r.y;
+                            if (D == 3) r2 += r.z * r.z;
+                            if (r2 < rc2) cand.push_back(j);
+                        }
+                    }
+                }
+            }
+            std::sort(cand.begin() + start, cand.end());
+            cnt[i - b] = cand.size() - start;
+        }
+    }
+    offsets_.assign(nCentres_ + 1, 0);
+    std::size_t total = 0;
+    for (int t = 0; t < nThreads; ++t) total += chunkCand[t].size();
+    candidates_.resize(total);
+    std::size_t pos = 0, centre = 0;
+    for (int t = 0; t < nThreads; ++t) {
+        std::copy(chunkCand[t].begin(), chunkCand[t].end(), candidates_.begin() + pos);
+        pos += chunkCand[t].size();
+        for (std::size_t c : chunkCount[t]) { offsets_[centre + 1] = offsets_[centre] + c; ++centre; }
+    }
+}
+
+void NeighbourList::buildBruteForce(const std::vector<Vec3>& x, std::size_t nCentres,
+                                    double cutoff, double skin) {
+    nCentres_ = nCentres; cutoff_ = cutoff; skin_ = skin;
+    const double rc2 = (cutoff + skin) * (cutoff + skin);
+    offsets_.assign(nCentres + 1, 0);
+    candidates_.clear();
+    for (std::size_t i = 0; i < nCentres; ++i) {
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (j != i && mag2(x[i] - x[j]) < rc2) candidates_.push_back(static_cast<int>(j));
+        offsets_[i + 1] = candidates_.size();
+    }
+    xAtBuild_ = x;
+    ++nBuilds_;
+}
+
+} // namespace sgf

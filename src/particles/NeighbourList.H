@@ -1,0 +1,63 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Cell-linked-list neighbour search, O(N), and a Verlet list with a skin:
+    candidates within (cutoff + skin) are kept and reused until some particle
+    has moved more than skin/2 since the build. Each step the kernel turns the
+    candidates into the active pairs (r < cutoff) with their kernel factors,
+    stored in the same slots (see PairList).
+
+    Lists are "full" (i sees j and j sees i) and each particle's candidates are
+    sorted by index, so the sums do not depend on when the list was built or on
+    the number of threads: a restart and a run on another thread count give the
+    same bits.
+
+    Lists are built for the first nCentres particles (the soil); candidates are
+    drawn from all particles (soil, walls, images).
+\*---------------------------------------------------------------------------*/
+#include "core/primitives/Vec3.H"
+
+#include <vector>
+
+namespace sgf {
+
+class NeighbourList {
+public:
+    /// Build candidate lists for particles [0, nCentres) among all of x.
+    void build(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff, double skin, int dim);
+    /// True when one of the first nCheck particles moved more than skin/2 since the
+    /// last build (or the list was never built).
+    bool needsRebuild(const std::vector<Vec3>& x, std::size_t nCheck) const;
+    /// Same answer as build(), by checking every pair (for tests).
+    void buildBruteForce(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff, double skin);
+
+    std::size_t nCentres() const { return nCentres_; }
+    const std::vector<std::size_t>& offsets() const { return offsets_; }
+    const std::vector<int>& candidates() const { return candidates_; }
+    double cutoff() const { return cutoff_; }
+    double skin() const { return skin_; }
+    long nBuilds() const { return nBuilds_; }
+
+private:
+    template <int D> void buildImpl(const std::vector<Vec3>& x);
+    std::size_t nCentres_ = 0;
+    double cutoff_ = 0, skin_ = 0;
+    std::vector<std::size_t> offsets_;
+    std::vector<int> candidates_;
+    std::vector<Vec3> xAtBuild_;
+    long nBuilds_ = 0;
+    int dim_ = 3;
+};
+
+/// Active pairs of one step: for centre i, slots [offsets[i], offsets[i] + nActive[i])
+/// hold neighbour j and F = (dW/dr)/r, so that grad_i W_ij = F * (x_i - x_j); W is
+/// filled only when a model asked for kernel values.
+struct PairList {
+    std::vector<int> nActive;
+    std::vector<int> j;
+    std::vector<double> F;
+    std::vector<double> W;
+    bool wantW = false;
+};
+
+} // namespace sgf

@@ -1,0 +1,43 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Artificial-viscosity family (theory.md §1). `monaghan` (Monaghan 1992):
+        Pi_ij = (-alpha cbar phi + beta phi^2) / rhobar   if v_ij . r_ij < 0
+        phi   = h v_ij . r_ij / (|r_ij|^2 + 0.01 h^2)
+    `none` compiles the term out of the interaction loop.
+
+Usage
+    artificialViscosity { type monaghan; alpha 0.1; beta 0; }   // or { type none; }
+
+    | keyword | meaning            | default |
+    | alpha   | linear coefficient | 1.0     |
+    | beta    | quadratic one      | 0       |
+\*---------------------------------------------------------------------------*/
+#include "core/dictionary/Dictionary.H"
+#include "core/selection/Registry.H"
+
+#include <memory>
+
+namespace sgf {
+
+class ArtificialViscosity {
+public:
+    using Registry = sgf::Registry<ArtificialViscosity, const Dictionary&>;
+    static std::unique_ptr<ArtificialViscosity> New(const Dictionary& d);
+    virtual ~ArtificialViscosity() = default;
+    virtual bool active() const = 0;
+    double alpha() const { return alpha_; }
+    double beta() const { return beta_; }
+
+    /// Pi_ij for one pair (vr = v_ij . r_ij, r2 = |r_ij|^2).
+    static double pi(double vr, double r2, double h, double cbar, double rhobar, double alpha, double beta) {
+        if (vr >= 0.0) return 0.0;
+        const double phi = h * vr / (r2 + 0.01 * h * h);
+        return (-alpha * cbar * phi + beta * phi * phi) / rhobar;
+    }
+
+protected:
+    double alpha_ = 0, beta_ = 0;
+};
+
+} // namespace sgf

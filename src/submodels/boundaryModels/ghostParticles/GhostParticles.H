@@ -1,0 +1,49 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Ghost (dummy) wall particles (Libersky 1993; Zhu 1999; Bui et al. 2008),
+    theory.md §3. Several layers of fixed particles take part in the soil
+    particles' sums. For the pair (soil A, ghost B) the ghost carries A's stress
+    and density and the velocity (Eq. 3-60, 3-61)
+        noSlip:   vB = (1 - beta) vA + beta vWall
+        freeSlip: the same for the wall-normal component; tangential vB = vA
+    with beta = min(betaMax, 1 + dB/dA), dA, dB the distances of A and B to
+    the wall plane (dB stored per ghost by setParticles as wallDistance).
+
+Usage
+    floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
+
+    | keyword  | meaning                          | default |
+    | slip     | noSlip or freeSlip               | noSlip  |
+    | betaMax  | cap of beta (Zhu et al.)         | 1.5     |
+    | removeAt | time at which the wall vanishes  | never   |
+\*---------------------------------------------------------------------------*/
+#include "core/primitives/Vec3.H"
+#include "submodels/boundaryModels/BoundaryModel.H"
+
+#include <algorithm>
+
+namespace sgf {
+
+class GhostParticles : public BoundaryModel {
+public:
+    GhostParticles(const Dictionary& d, const std::string& name, double dx);
+    BoundaryKind kind() const override { return BoundaryKind::ghost; }
+    bool noSlip() const { return noSlip_; }
+    double betaMax() const { return betaMax_; }
+
+    /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
+    static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA,
+                              double dB, double betaMax, bool noSlip, double dMin) {
+        const double beta = std::min(betaMax, 1.0 + dB / std::max(dA, dMin));
+        if (noSlip) return (1.0 - beta) * vA + beta * vWall;
+        const double vnA = dot(vA, n), vnW = dot(vWall, n);
+        return vA + ((1.0 - beta) * vnA + beta * vnW - vnA) * n;
+    }
+
+private:
+    bool noSlip_;
+    double betaMax_;
+};
+
+} // namespace sgf

@@ -1,0 +1,18 @@
+#include "submodels/boundaryModels/repulsive/Repulsive.H"
+
+namespace sgf {
+
+Repulsive::Repulsive(const Dictionary& d, const std::string& name, double dx) : BoundaryModel(d, name) {
+    d.checkKeywords({"type", "D", "r0", "p1", "p2", "removeAt"});
+    D_ = d.get<double>("D");
+    r0_ = d.getOrDefault<double>("r0", dx);
+    p1_ = d.getOrDefault<int>("p1", 12);
+    p2_ = d.getOrDefault<int>("p2", 4);
+    if (!(D_ > 0)) d.error("D", "D must be positive");
+    if (!(r0_ > 0)) d.error("r0", "r0 must be positive");
+    if (p1_ <= p2_) d.error("p1", "p1 must exceed p2");
+}
+
+SGF_REGISTER(BoundaryModel, Repulsive, "repulsive")
+
+} // namespace sgf

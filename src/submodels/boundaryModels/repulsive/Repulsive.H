@@ -1,0 +1,46 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Repulsive boundary particles (Monaghan 1994), theory.md §3: a wall particle
+    at distance r < r0 pushes a soil particle with the Lennard-Jones-type force
+    per unit mass
+        F = D [ (r0/r)^p1 - (r0/r)^p2 ] r_vec / r^2.
+    The wall particles do not enter the SPH sums (cheap in 3-D).
+
+Usage
+    left { type repulsive; D 10; r0 0.002; p1 12; p2 4; }
+
+    | keyword | meaning                                   | units     | default        |
+    | D       | strength, of the order of (max speed)^2   | m^2/s^2   | -              |
+    | r0      | cut-off distance                          | m         | particle spacing |
+    | p1, p2  | exponents                                 | -         | 12, 4          |
+\*---------------------------------------------------------------------------*/
+#include "core/primitives/Vec3.H"
+#include "submodels/boundaryModels/BoundaryModel.H"
+
+#include <cmath>
+
+namespace sgf {
+
+class Repulsive : public BoundaryModel {
+public:
+    Repulsive(const Dictionary& d, const std::string& name, double dx);
+    BoundaryKind kind() const override { return BoundaryKind::repulsive; }
+    double D() const { return D_; }
+    double r0() const { return r0_; }
+    int p1() const { return p1_; }
+    int p2() const { return p2_; }
+
+    /// Acceleration of the soil particle at offset r (soil - wall), |r| = rm.
+    static Vec3 force(const Vec3& r, double rm, double D, double r0, int p1, int p2) {
+        if (rm >= r0 || rm <= 0) return {};
+        const double q = r0 / rm;
+        return (D * (std::pow(q, p1) - std::pow(q, p2)) / (rm * rm)) * r;
+    }
+
+private:
+    double D_, r0_;
+    int p1_, p2_;
+};
+
+} // namespace sgf

@@ -1,0 +1,91 @@
+#include "submodels/constitutiveModels/druckerPrager/DruckerPrager.H"
+#include "submodels/constitutiveModels/linearElastic/LinearElastic.H"
+
+#include <cmath>
+
+namespace sgf {
+
+DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double psiDeg,
+                                                          const std::string& matching) {
+    auto pair = [&](double angDeg, double& a, double& k) {
+        const double ph = angDeg * M_PI / 180.0, t = std::tan(ph), s = std::sin(ph);
+        if (matching == "planeStrain") {
+            const double q = std::sqrt(9.0 + 12.0 * t * t);
+            a = t / q; k = 3.0 / q;
+        } else if (matching == "outerCone") {
+            a = 2.0 * s / (std::sqrt(3.0) * (3.0 - s)); k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 - s));
+        } else if (matching == "innerCone") {
+            a = 2.0 * s / (std::sqrt(3.0) * (3.0 + s)); k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 + s));
+        } else { // shear: kappa = 1, alpha from the plane-strain ratio alpha/kappa = tan(phi)/3
+            a = t / 3.0; k = 1.0;
+        }
+    };
+    DruckerPragerConstants c;
+    double kPsi;
+    pair(phiDeg, c.alpha, c.kappa);
+    pair(psiDeg, c.alphaPsi, kPsi);
+    return c;
+}
+
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
+                                 const DruckerPragerConstants& dp, double c) {
+    ReturnResult r;
+    const double p = trial.tr() / 3.0;
+    const SymmTensor s = dev(trial);
+    const double sqrtJ2 = std::sqrt(0.5 * ddot(s, s));
+    const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * c;
+    if (f <= 0.0) { r.sigma = trial; return r; }
+    const double dgamma = f / (G + 9.0 * dp.alpha * K * dp.alphaPsi);
+    if (sqrtJ2 - G * dgamma >= 0.0 || dp.alpha <= 0.0) {
+        const double scale = sqrtJ2 > 0 ? 1.0 - G * dgamma / sqrtJ2 : 0.0;
+        const double pNew = p - 3.0 * K * dp.alphaPsi * dgamma;
+        r.sigma = scale * s;
+        r.sigma.xx += pNew; r.sigma.yy += pNew; r.sigma.zz += pNew;
+        r.dEpsP = dp.kappa * dgamma;
+        r.mode = 1;
+        return r;
+    }
+    // apex: hydrostatic stress at the cone tip
+    const double pApex = dp.kappa * c / (3.0 * dp.alpha);
+    r.sigma = SymmTensor(pApex, 0, 0, pApex, 0, pApex);
+    r.dEpsP = dp.kappa * (sqrtJ2 / G + std::abs(p - pApex) / (3.0 * K) * (dp.alpha > 0 ? 1.0 : 0.0));
+    r.mode = 2;
+    return r;
+}
+
+DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : ConstitutiveModel(d, dim) {
+    auto kw = commonKeywords();
+    kw.insert(kw.end(), {"phi", "psi", "c", "matching"});
+    d.checkKeywords(kw);
+    const double phi = d.get<double>("phi");
+    const double psi = d.getOrDefault<double>("psi", 0.0);
+    if (phi < 0 || phi >= 90) d.error("phi", "friction angle must lie in [0, 90) degrees");
+    if (psi < 0 || psi > phi) d.error("psi", "dilation angle must lie in [0, phi]");
+    c_ = d.getOrDefault<double>("c", 0.0);
+    if (c_ < 0) d.error("c", "cohesion must be >= 0");
+    const std::string matching = d.getWordOrDefault(
+        "matching", {"planeStrain", "outerCone", "innerCone", "shear"},
+        dim == 2 ? "planeStrain" : "outerCone");
+    dp_ = DruckerPragerConstants::fromAngles(phi, psi, matching);
+}
+
+void DruckerPrager::addState(ParticleFields& f) { f.addScalar("epsilonP"); }
+
+void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& members, double dt) {
+    auto& epsP = f.scalarState.at("epsilonP");
+    const long n = static_cast<long>(members.size());
+    const double K = el_.K, G = el_.G, c = c_;
+    const DruckerPragerConstants dp = dp_;
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k) {
+        const int i = members[k];
+        const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);
+        const ReturnResult r = druckerPragerReturn(trial, K, G, dp, c);
+        f.sigma[i] = r.sigma;
+        epsP[i] += r.dEpsP;
+    }
+}
+
+SGF_REGISTER(ConstitutiveModel, DruckerPrager, "druckerPrager")
+
+} // namespace sgf

@@ -1,0 +1,74 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Drucker-Prager elastoplasticity, non-associated, perfectly plastic
+    (theory.md §2; de Souza Neto, Peric & Owen 2008 §8.3):
+        f   = sqrt(J2) + alpha I1 - kappa c
+        Phi = sqrt(J2) + alphaPsi I1
+    Return mapping: trial s*, p*; if f* > 0,
+        dgamma = f* / (G + 9 alpha K alphaPsi),
+        s = (1 - G dgamma / sqrt(J2*)) s*,  p = p* - 3 K alphaPsi dgamma;
+    if the cone return passes the apex (sqrt(J2*) < G dgamma) the stress is put
+    on the apex, p = kappa c / (3 alpha), s = 0 (for c = 0: sigma = 0, the
+    "tension cracking" treatment of Bui et al. 2008).
+    Accumulated equivalent plastic strain epsilonP += kappa dgamma (Eq. 3-42).
+    Constants from the Mohr-Coulomb angles (theory.md §2):
+        planeStrain: alpha = tan(phi)/sqrt(9 + 12 tan^2 phi), kappa = 3/sqrt(9 + 12 tan^2 phi)
+        outerCone:   alpha = 2 sin(phi)/(sqrt3 (3 - sin phi)), kappa = 6 cos(phi)/(sqrt3 (3 - sin phi))
+        innerCone:   alpha = 2 sin(phi)/(sqrt3 (3 + sin phi)), kappa = 6 cos(phi)/(sqrt3 (3 + sin phi))
+        shear:       alpha = tan(phi)/3 ... with kappa = 1 (for phi = 0: sqrt(J2) <= c)
+
+Usage
+    materials
+    {
+        sand
+        {
+            type druckerPrager; rho 2650; K 0.7e6; nu 0.3;
+            phi 19.8; psi 0; c 0; matching planeStrain;
+        }
+    }
+
+    | keyword  | meaning                                   | units | default            |
+    | phi      | friction angle                            | deg   | -                  |
+    | psi      | dilation angle                            | deg   | 0                  |
+    | c        | cohesion                                  | Pa    | 0                  |
+    | matching | planeStrain, outerCone, innerCone, shear  | -     | planeStrain (2-D), outerCone (3-D) |
+
+References
+    Bui, Fukagawa, Sako & Ohno (2008) Int J Numer Anal Meth Geomech 32:1537.
+    Chen (2013) Eq. 2-8…2-12, 3-36…3-42.
+\*---------------------------------------------------------------------------*/
+#include "submodels/constitutiveModels/ConstitutiveModel.H"
+
+namespace sgf {
+
+struct DruckerPragerConstants {
+    double alpha = 0, kappa = 1, alphaPsi = 0;
+    static DruckerPragerConstants fromAngles(double phiDeg, double psiDeg, const std::string& matching);
+};
+
+/// Result of one return mapping.
+struct ReturnResult {
+    SymmTensor sigma;
+    double dEpsP = 0; ///< increment of the accumulated equivalent plastic strain
+    int mode = 0;     ///< 0 elastic, 1 cone, 2 apex
+};
+
+/// Rate-independent return mapping of a trial stress (perfect plasticity, cohesion c).
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
+                                 const DruckerPragerConstants& dp, double c);
+
+class DruckerPrager : public ConstitutiveModel {
+public:
+    DruckerPrager(const Dictionary& d, int dim);
+    void addState(ParticleFields& f) override;
+    void correctStress(ParticleFields& f, const std::vector<int>& members, double dt) override;
+    const DruckerPragerConstants& constants() const { return dp_; }
+    double cohesion() const { return c_; }
+
+private:
+    DruckerPragerConstants dp_;
+    double c_;
+};
+
+} // namespace sgf

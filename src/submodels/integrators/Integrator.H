@@ -1,0 +1,48 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Time-integrator family. An integrator drives an IntegrableSystem through
+    one step with the system's elementary operations, so the same scheme runs
+    the particle cloud and (in the tests) a harmonic oscillator.
+
+    leapFrog (Eq. 2-21): velocity, density and stress at half steps,
+        v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n,  x^{n+1} = x^n + dt_n v^{n+1/2}
+    (the first step kicks by dt/2). One rate evaluation per step.
+    predictorCorrector (Eq. 3-57…3-59, midpoint): rates at n give the state at
+    n+1/2; rates at n+1/2 advance n -> n+1. Two evaluations per step.
+
+Usage
+    integrator { type leapFrog; }      // or predictorCorrector
+\*---------------------------------------------------------------------------*/
+#include "core/dictionary/Dictionary.H"
+#include "core/selection/Registry.H"
+
+#include <memory>
+
+namespace sgf {
+
+/// What an integrator needs of a system.
+class IntegrableSystem {
+public:
+    virtual ~IntegrableSystem() = default;
+    virtual void computeRates() = 0;          ///< a, drho/dt, strain rate, spin at the current state
+    virtual void kick(double dt) = 0;         ///< v += a dt; rho += drho/dt dt
+    virtual void updateStress(double dt) = 0; ///< constitutive update over dt with current rates
+    virtual void drift(double dt) = 0;        ///< x += v dt (soil and moving walls)
+    virtual void saveState() = 0;             ///< remember v, rho, sigma, model state
+    virtual void restoreState() = 0;          ///< back to the saved v, rho, sigma, model state (not x)
+};
+
+class Integrator {
+public:
+    using Registry = sgf::Registry<Integrator, const Dictionary&>;
+    static std::unique_ptr<Integrator> New(const Dictionary& d);
+    virtual ~Integrator() = default;
+    virtual void step(IntegrableSystem& s, double dt) = 0;
+    virtual int evaluationsPerStep() const = 0;
+    /// Scheme memory that a restart must restore (leap-frog: the previous dt).
+    virtual double memory() const { return 0; }
+    virtual void setMemory(double) {}
+};
+
+} // namespace sgf

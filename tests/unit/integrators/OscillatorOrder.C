@@ -1,0 +1,38 @@
+// Every registered integrator shows second order on a harmonic oscillator a = -w^2 x.
+#include "submodels/integrators/Integrator.H"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace sgf;
+
+namespace {
+struct Oscillator : IntegrableSystem {
+    double x = 1, v = 0, a = 0, w2 = 4 * M_PI * M_PI, v0 = 0;
+    void computeRates() override { a = -w2 * x; }
+    void kick(double dt) override { v += a * dt; }
+    void updateStress(double) override {}
+    void drift(double dt) override { x += v * dt; }
+    void saveState() override { v0 = v; }
+    void restoreState() override { v = v0; }
+};
+double errorAt(const std::string& type, int nSteps) {
+    auto integ = Integrator::New(Dictionary::fromString("type " + type + ";"));
+    Oscillator o;
+    const double T = 0.37, dt = T / nSteps; // not a whole period (errors cancel there)
+    for (int k = 0; k < nSteps; ++k) integ->step(o, dt);
+    return std::abs(o.x - std::cos(2 * M_PI * T));
+}
+} // namespace
+
+TEST(IntegratorOrder, SecondOrderOnOscillator) {
+    const auto names = Integrator::Registry::names();
+    ASSERT_GE(names.size(), 2u);
+    for (const auto& name : names) {
+        const double e1 = errorAt(name, 200), e2 = errorAt(name, 400), e3 = errorAt(name, 800);
+        const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+        EXPECT_NEAR(p1, 2.0, 0.15) << name << " errors " << e1 << " " << e2;
+        EXPECT_NEAR(p2, 2.0, 0.15) << name << " errors " << e2 << " " << e3;
+        EXPECT_LT(e1, 1e-2) << name;
+    }
+}
