@@ -125,8 +125,8 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     for (std::size_t k = 0; k < rr.count.size(); ++k)
         s.notes.push_back("region " + rr.regionNames[k] + ": " + std::to_string(rr.count[k]) + " particles");
     if (kept == 0)
-        d.error(d.found("regions") ? "regions" : "", "no soil particles are left (" + std::to_string(c.size()) + " " +
-                                                         c.what + "s" + (d.found("regions") ? ", all deleted by the regions)" : ")"));
+        d.error(d.found("regions") ? "regions" : "", "no soil particles are left (" + std::to_string(c.size()) +
+                                                         (opt.fromMesh ? " cells" : " lattice points") + (d.found("regions") ? ", all deleted by the regions)" : ")"));
 
     // material index order: as named (zones, defaultMaterial, regions); unused ones dropped
     std::vector<int> newIndex(all.size(), -1);

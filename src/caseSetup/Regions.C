@@ -129,7 +129,7 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     if (std::find(kShapes.begin(), kShapes.end(), shape) == kShapes.end()) {
         const std::string best = closestMatch(shape, kShapes);
         failAt(shapePos, "regions", top.scope(),
-               "unknown region type '" + shape + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+               "unknown region type '" + shape + "'" + (best.empty() ? "." : "; did you mean '" + best + "'?") +
                    " Valid types: box, cylinder, sphere, polygon, halfSpace");
     }
     std::vector<std::string> allowed = {"action", "fields", "invert", "type"};
@@ -201,7 +201,7 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     if (std::find(kActions.begin(), kActions.end(), g.action) == kActions.end()) {
         const std::string best = closestMatch(g.action, kActions);
         failAt(at[0].pos, "action", r.scope(),
-               "unknown action '" + g.action + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+               "unknown action '" + g.action + "'" + (best.empty() ? "." : "; did you mean '" + best + "'?") +
                    " Valid actions: delete, material <name>, setFields (with fields { U (..); })");
     }
     if (g.action == "material") {

@@ -83,7 +83,8 @@ void interact(ParticleFields& f, const NeighbourList& nl, const PairList& pairs,
                     const double dB = (*in.wallDistance)[j - nSoil];
                     const double dA = rx * n.x + ry * n.y + rz * n.z - dB;
                     vj = GhostParticles::ghostVelocity(vi, w.velocity, n, dA, dB, w.betaMax, w.noSlip, in.dMin);
-                    rhoj = rhoi; cj = ci; Pj = Pi;
+                    rhoj = rhoi; cj = ci;
+                    Pj = w.noSlip ? Pi : mirror(Pi, n);
                 }
             } else {
                 vj = f.v[j]; rhoj = f.rho[j]; cj = cMat[f.material[j]]; Pj = P[j];

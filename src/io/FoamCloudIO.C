@@ -42,9 +42,14 @@ void checkName(const std::string& n, const std::string& what) {
 }
 
 /// A field file body: `N\n(\n v\n ... )` ascii or `N\n(` raw `)` binary.
+/// Bytes to reserve for n entries of nc components (exact for binary).
+std::size_t bodySize(std::size_t n, int nc, const WriteFormat& f) {
+    return 64 + n * (f.binary ? 8 * nc + 6 : nc * (f.precision + 9) + 4);
+}
+
 template <class T>
-std::string fieldBody(const std::vector<T>& v, const WriteFormat& f) {
-    std::string s;
+void fieldBody(std::string& s, const std::vector<T>& v, const WriteFormat& f) {
+    s.reserve(s.size() + bodySize(v.size(), nComp(T()), f));
     appendLabel(s, static_cast<long>(v.size()));
     s += "\n(";
     if (f.binary) {
@@ -63,11 +68,10 @@ std::string fieldBody(const std::vector<T>& v, const WriteFormat& f) {
         }
     }
     s += ")\n";
-    return s;
 }
 
-std::string labelBody(const std::vector<long>& v, const WriteFormat& f, const std::string& what) {
-    std::string s;
+void labelBody(std::string& s, const std::vector<long>& v, const WriteFormat& f, const std::string& what) {
+    s.reserve(s.size() + bodySize(v.size(), 1, f));
     appendLabel(s, static_cast<long>(v.size()));
     s += "\n(";
     if (f.binary) {
@@ -83,11 +87,10 @@ std::string labelBody(const std::vector<long>& v, const WriteFormat& f, const st
         }
     }
     s += ")\n";
-    return s;
 }
 
-std::string positionsBody(const std::vector<Vec3>& p, const WriteFormat& f) {
-    std::string s;
+void positionsBody(std::string& s, const std::vector<Vec3>& p, const WriteFormat& f) {
+    s.reserve(s.size() + bodySize(p.size(), 4, f));
     appendLabel(s, static_cast<long>(p.size()));
     s += "\n(\n";
     const std::int32_t celli = 0;
@@ -106,7 +109,6 @@ std::string positionsBody(const std::vector<Vec3>& p, const WriteFormat& f) {
         }
     }
     s += ")\n";
-    return s;
 }
 
 template <class V>
@@ -142,14 +144,23 @@ void writeFoamCloud(const fs::path& timeDir, const CloudData& c, const WriteForm
     if (ec) throw RunError("cannot create '" + dir.string() + "': " + ec.message());
 
     const std::string loc = tn + "/lagrangian/" + c.name;
-    auto put = [&](const std::string& cls, const std::string& obj, const std::string& body) {
-        writeFile(dir / obj, foamFileHeader(cls, loc, obj, f.binary) + body + foamFileFooter());
+    std::string s; // one buffer, reused: header + body + footer
+    auto put = [&](const std::string& cls, const std::string& obj, auto&& body) {
+        s.clear();
+        s += foamFileHeader(cls, loc, obj, f.binary);
+        body(s);
+        s += foamFileFooter();
+        writeFile(dir / obj, s);
     };
-    put("Cloud<passiveParticle>", "positions", positionsBody(c.positions, f));
-    for (const auto& [n, v] : c.labelFields) put("labelField", n, labelBody(v, f, c.name + "/" + n));
-    for (const auto& [n, v] : c.scalarFields) put("scalarField", n, fieldBody(v, f));
-    for (const auto& [n, v] : c.vectorFields) put("vectorField", n, fieldBody(v, f));
-    for (const auto& [n, v] : c.symmTensorFields) put("symmTensorField", n, fieldBody(v, f));
+    put("Cloud<passiveParticle>", "positions", [&](std::string& o) { positionsBody(o, c.positions, f); });
+    for (const auto& [n, v] : c.labelFields)
+        put("labelField", n, [&](std::string& o) { labelBody(o, v, f, c.name + "/" + n); });
+    for (const auto& [n, v] : c.scalarFields)
+        put("scalarField", n, [&](std::string& o) { fieldBody(o, v, f); });
+    for (const auto& [n, v] : c.vectorFields)
+        put("vectorField", n, [&](std::string& o) { fieldBody(o, v, f); });
+    for (const auto& [n, v] : c.symmTensorFields)
+        put("symmTensorField", n, [&](std::string& o) { fieldBody(o, v, f); });
 
     writeFile(uni / "cloudProperties",
               foamFileHeader("dictionary", tn + "/uniform/lagrangian/" + c.name, "cloudProperties") +

@@ -20,7 +20,8 @@ Description
     WriteFormat::precision; 17 round-trips doubles exactly.
 
     Atomic writing: writeFoamCloud writes plain files; put it inside a
-    TimeFolderTransaction (io/AtomicFiles.H) so a time folder appears whole.
+    TimeFolderTransaction (io/AtomicFiles.H) so a time folder appears whole
+    (written in place, files of fields no longer in the cloud would stay).
 
 Usage
     sgf::TimeFolderTransaction tx(caseDir, "0.5");

@@ -12,7 +12,7 @@ Description
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <algorithm>
 
 namespace fs = std::filesystem;
 
@@ -62,15 +62,18 @@ namespace {
 std::string slurp(const fs::path& file, std::size_t maxBytes = std::string::npos) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file.string() + ": cannot open file");
+    std::error_code ec;
+    const auto size = fs::file_size(file, ec);
     std::string s;
-    if (maxBytes == std::string::npos) {
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        s = ss.str();
-    } else {
-        s.resize(maxBytes);
-        in.read(s.data(), static_cast<std::streamsize>(maxBytes));
-        s.resize(static_cast<std::size_t>(in.gcount()));
+    const std::size_t want = std::min(ec ? std::size_t(0) : static_cast<std::size_t>(size), maxBytes);
+    s.resize(want);
+    in.read(s.data(), static_cast<std::streamsize>(want));
+    s.resize(static_cast<std::size_t>(in.gcount()));
+    char buf[1 << 16]; // size unknown, or the file grew meanwhile
+    while (in && s.size() < maxBytes) {
+        in.read(buf, static_cast<std::streamsize>(std::min(sizeof buf, maxBytes - s.size())));
+        if (in.gcount() <= 0) break;
+        s.append(buf, static_cast<std::size_t>(in.gcount()));
     }
     if (in.bad()) throw InputError(file.string() + ": read error");
     return s;

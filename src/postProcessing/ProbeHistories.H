@@ -23,6 +23,7 @@ Description
                   (1 without those fields), h = smoothingLengthRatio *
                   particleSpacing; nan when no particle lies inside the support.
                   Label fields take the nearest particle inside the support.
+    In 2-D clouds (cloudProperties `dimension 2`) distances ignore z.
 
     Fields: any written field (label, scalar, vector, symmTensor, positions);
     components <vector>_x|_y|_z|_mag and <symmTensor>_xx|_xy|_xz|_yy|_yz|_zz;
@@ -138,7 +139,8 @@ std::vector<std::filesystem::path> writeProbeHistories(const std::filesystem::pa
 std::string probeHistoryText(const ProbeHistoriesResult& r, const ProbeFieldHistory& f, int precision);
 
 /// Written times of `cloud` in the case: time folders holding lagrangian/<cloud>
-/// positions, and the times of the case's HDF5 file holding the cloud; sorted.
+/// positions, and the times of the case's HDF5 file (reading one whose group lacks
+/// the cloud is an error naming it); sorted, each time name once.
 std::vector<std::pair<double, std::string>> probeHistoriesTimes(const std::filesystem::path& caseDir,
                                                                 const std::string& cloud);
 

@@ -68,9 +68,8 @@ std::vector<std::pair<double, std::string>> probeHistoriesTimes(const fs::path& 
         for (const auto& t : hdf5ListTimes(h5)) {
             bool have = false;
             for (const auto& o : out) have = have || o.second == t.second;
-            if (have) continue;
-            const auto clouds = hdf5ListClouds(h5, t.second);
-            if (std::find(clouds.begin(), clouds.end(), cloud) != clouds.end()) out.push_back(t);
+            // (hdf5ListClouds is not used here: reading the time fails clearly if the cloud is absent)
+            if (!have) out.push_back(t);
         }
     }
     std::sort(out.begin(), out.end());

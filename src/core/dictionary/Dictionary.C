@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace sgf {
@@ -53,12 +54,11 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& so
 std::string Dictionary::fileName() const { return pos_.file ? *pos_.file : std::string(); }
 
 const Dictionary::Entry* Dictionary::findEntry(const std::string& key) const {
-    for (const auto& e : entries_)
-        if (e.key == key) return &e;
+    if (const Entry* e = findMatching(*this, key)) return e;
     const auto slash = key.find('/');
     if (slash != std::string::npos && slash > 0) { // "a/b/c": walk down
-        for (const auto& e : entries_)
-            if (e.dict && e.key == key.substr(0, slash)) return e.dict->findEntry(key.substr(slash + 1));
+        if (const Entry* e = findMatching(*this, key.substr(0, slash)); e && e->dict)
+            return e->dict->findEntry(key.substr(slash + 1));
     }
     return nullptr;
 }
@@ -84,6 +84,11 @@ namespace {
                       " (" + d.pos().str() + ")";
     const std::string best = closestMatch(key, d.keys());
     if (!best.empty()) msg += "; did you mean '" + best + "'?";
+    for (const auto& e : d.entries()) // "a (1 2)\nkey 3;": key hidden in a's value
+        for (std::size_t i = 1; i < e.tokens.size(); ++i)
+            if (e.tokens[i].isWord() && e.tokens[i].text == key && e.tokens[i].pos.line > e.tokens[i - 1].pos.line)
+                throw InputError(msg + "; '" + key + "' appears inside the value of entry '" + e.key + "' at " +
+                                 e.tokens[i].pos.str() + ": missing ';' before it?");
     throw InputError(msg);
 }
 } // namespace
@@ -302,6 +307,28 @@ void rescope(Dictionary& d, const std::string& scope) {
     d.setScope(scope);
     for (auto& e : d.entries())
         if (e.dict) rescope(*e.dict, joinScope(scope, e.key));
+}
+
+const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& key) {
+    const auto& es = d.entries();
+    for (const auto& e : es)
+        if (e.key == key) return &e;
+    for (auto it = es.rbegin(); it != es.rend(); ++it) {
+        if (it->key.find_first_of("()|*+?[") == std::string::npos) continue;
+        try {
+            if (std::regex_match(key, std::regex(it->key, std::regex::extended))) return &*it;
+        } catch (const std::regex_error&) { // not a pattern after all
+        }
+    }
+    return nullptr;
+}
+
+std::string missingSemicolonHint(const TokenList& t, const std::string& key) {
+    for (std::size_t i = 1; i < t.size(); ++i)
+        if (t[i].isWord() && t[i].pos.line > t[i - 1].pos.line)
+            return " (missing ';' after entry '" + key + "', before '" + t[i].text + "' on line " +
+                   std::to_string(t[i].pos.line) + "?)";
+    return "";
 }
 
 std::string where(const Dictionary& d) { return d.scope().empty() ? "" : " in '" + d.scope() + "'"; }

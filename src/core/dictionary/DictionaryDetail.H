@@ -51,6 +51,12 @@ std::vector<std::string> closeMatches(const std::string& w, const std::vector<st
                                       std::size_t max = 5);
 /// "a, b, c" (at most max names, then "...").
 std::string listNames(const std::vector<std::string>& names, std::size_t max = 30);
+/// Entry named key: an exact match, else the last pattern key matching it (OpenFOAM's
+/// "(U|k|epsilon)" regular-expression keys), else nullptr.
+const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& key);
+/// " (missing ';' before 'b' on line 3?)" when a word starts a later line of the value t
+/// (for messages about entry key), else "".
+std::string missingSemicolonHint(const TokenList& t, const std::string& key);
 /// " in 'soil/constitutive'" or "" at the top level.
 std::string where(const Dictionary& d);
 /// Throw "pos: keyword 'key' in 'scope': msg".

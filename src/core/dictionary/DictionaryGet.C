@@ -18,7 +18,8 @@ public:
 
     [[noreturn]] void fail(const std::string& expected) const {
         const std::string found = t_.empty() ? "nothing" : "'" + shorten(joinTokens(t_)) + "'";
-        throwAt(t_.empty() ? d_.keyPos(key_) : t_[0].pos, d_, key_, "expected " + expected + ", found " + found);
+        throwAt(t_.empty() ? d_.keyPos(key_) : t_[0].pos, d_, key_,
+                "expected " + expected + ", found " + found + missingSemicolonHint(t_, key_));
     }
     [[noreturn]] void failAt(std::size_t i, const std::string& expected) const {
         if (i >= t_.size()) fail(expected);
@@ -116,7 +117,7 @@ public:
             const E v = elem(i);
             if (i >= t_.size() || !t_[i].isPunct('}')) failAt(i, "'}' closing the uniform list " + t_[0].text + "{...}");
             ++i;
-            if (i != t_.size()) failAt(i, "nothing after the list");
+            if (i != t_.size()) trailing(i);
             return std::vector<E>(static_cast<std::size_t>(n), v);
         }
         if (!t_[i].isPunct('(')) fail(expected);
@@ -124,11 +125,17 @@ public:
         while (i < t_.size() && !t_[i].isPunct(')')) r.push_back(elem(i));
         if (i >= t_.size()) fail("a closing ')' of the list");
         ++i;
-        if (i != t_.size()) failAt(i, "nothing after the list");
+        if (i != t_.size()) trailing(i);
         if (n >= 0 && static_cast<std::size_t>(n) != r.size())
             throwAt(t_[0].pos, d_, key_,
                     "wrong list length: expected " + std::to_string(n) + " elements, found " + std::to_string(r.size()));
         return r;
+    }
+
+    [[noreturn]] void trailing(std::size_t i) const {
+        throwAt(t_[i].pos, d_, key_,
+                "unexpected '" + shorten(tokenText(t_[i])) + "' after the list" +
+                    (t_[i].pos.line > t_[i - 1].pos.line ? " (missing ';' after entry '" + key_ + "'?)" : ""));
     }
 
     const TokenList& tokens() const { return t_; }

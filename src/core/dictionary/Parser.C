@@ -34,11 +34,6 @@ Entry* findLocal(Dictionary& d, const std::string& key) {
         if (e.key == key) return &e;
     return nullptr;
 }
-const Entry* findLocal(const Dictionary& d, const std::string& key) {
-    for (const auto& e : d.entries())
-        if (e.key == key) return &e;
-    return nullptr;
-}
 
 std::vector<std::string> keysOf(const Dictionary& d) {
     std::vector<std::string> r;
@@ -180,6 +175,7 @@ private:
         const Token* prev = &key;
         std::size_t nRaw = 0;
         const std::string missing = "missing ';' after entry '" + key.text + "'?";
+        const bool sameLineStart = !c.atEnd() && c.peek().pos.line == key.pos.line;
         for (;;) {
             if (c.atEnd()) {
                 if (!open.empty())
@@ -195,7 +191,10 @@ private:
                 }
                 if (t.isPunct('}'))
                     fail(prev->pos, missing + " (found '}' on line " + std::to_string(t.pos.line) + ")");
-                if (nRaw > 0 && t.pos.line > prev->pos.line && t.isWord())
+                // A value that starts on the keyword's line and goes on with a word at the start
+                // of a later line is most likely two entries ("a 1\nb 2;"). OpenFOAM's multi-line
+                // layout ("boxMesh\n(1 2 3)\nsimpleGrading (1 1 1);") starts on a new line.
+                if (nRaw > 0 && sameLineStart && t.pos.line > prev->pos.line && t.isWord())
                     fail(prev->pos, missing + " (the value goes on with '" + t.text + "' on line " +
                                         std::to_string(t.pos.line) + ")");
             }
@@ -315,7 +314,7 @@ private:
                     cur = cur->parent;
                     continue;
                 }
-                e = findLocal(*cur, p);
+                e = findMatching(*cur, p);
                 if (!e)
                     return undefined(p, "no entry '" + p + "' in " +
                                                (cur->scope().empty() ? "the top level" : "'" + cur->scope() + "'"),
@@ -341,13 +340,13 @@ private:
         // plain name: this dictionary, then the enclosing ones
         std::vector<std::string> visible;
         for (const Dictionary* p = &d; p; p = p->parent) {
-            if (const Entry* e = findLocal(*p, name)) return *e;
+            if (const Entry* e = findMatching(*p, name)) return *e;
             for (const auto& k : keysOf(*p)) visible.push_back(k);
         }
         if (name.find('.') != std::string::npos) { // a.b.c: first part in scope, then down
             const auto parts = split(name, '.');
             for (const Dictionary* p = &d; p; p = p->parent)
-                if (const Entry* e = findLocal(*p, parts[0]); e && e->dict)
+                if (const Entry* e = findMatching(*p, parts[0]); e && e->dict)
                     return descend(e->dict.get(), parts, 1);
         }
         return undefined(name, "'" + name + "' is not defined in this or an enclosing dictionary", visible);

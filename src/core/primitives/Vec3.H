@@ -67,4 +67,12 @@ inline Vec3 dot(const SymmTensor& s, const Vec3& v) {
             s.xz * v.x + s.yz * v.y + s.zz * v.z};
 }
 
+/// Mirror image R s R of a tensor across a plane of unit normal n, R = I - 2 n n.
+inline SymmTensor mirror(const SymmTensor& s, const Vec3& n) {
+    const Vec3 sn = dot(s, n);
+    const double snn = dot(n, sn);
+    auto c = [&](int a, int b) { return s(a, b) - 2.0 * (n[a] * sn[b] + sn[a] * n[b]) + 4.0 * snn * n[a] * n[b]; };
+    return {c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2), c(2, 2)};
+}
+
 } // namespace sgf

@@ -24,7 +24,7 @@ TEST(SetParticlesErrors, OverlappingBlocksNameBoth) {
                                   "blocks\n(\n    hex (0 1 2 3 4 5 6 7) a (100 50 1)\n"
                                   "    hex (0 1 2 3 4 5 6 7) b (100 50 1)\n);\n"
                                   "materials { a sand; b sand; } density { sand 2650; }\n");
-    EXPECT_TRUE(mentions(e, {"system/setParticlesDict:5:", "keyword 'blocks'", "blocks 0", "and 1", "line 4",
+    EXPECT_TRUE(mentions(e, {"system/setParticlesDict:6:", "keyword 'blocks'", "blocks 0", "and 1", "line 5",
                              "overlap"}));
 }
 
@@ -93,7 +93,7 @@ TEST(SetParticlesErrors, SpacingMustBeUniform) {
     std::string text = column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) column (100 40 1) );\n");
     text.erase(text.find("particleSpacing 2;"), 18);
     const std::string e = errorOf(text);
-    EXPECT_TRUE(mentions(e, {"system/setParticlesDict:4:", "keyword 'blocks'", "block 0", "one spacing"}));
+    EXPECT_TRUE(mentions(e, {"system/setParticlesDict:5:", "keyword 'blocks'", "block 0", "one spacing"}));
     const std::string g = errorOf(column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) column (100 50 1) simpleGrading (2 1 1) );\n"));
     EXPECT_TRUE(mentions(g, {"system/setParticlesDict:5:", "only simpleGrading (1 1 1)"}));
     const std::string m = errorOf(column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) column (100 50 1) );\n")
@@ -121,6 +121,8 @@ TEST(SetParticlesErrors, BadValues) {
                          {"no density for material 'silt'"}));
     EXPECT_TRUE(mentions(errorOf(column2D("", "blocks ( hex (0 1 2 3 4 5 6 9) column (100 50 1) );\n")),
                          {"system/setParticlesDict:5:", "vertex label 9 is out of range"}));
-    EXPECT_TRUE(mentions(errorOf(column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) (100 50 1) );\n")),
-                         {"system/setParticlesDict:", "in no zone", "defaultMaterial"}));
+    std::string unzoned = column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) (100 50 1) );\n");
+    unzoned.replace(unzoned.find("materials { column sand; }"), 26, "materials { }");
+    EXPECT_TRUE(mentions(errorOf(unzoned), {"system/setParticlesDict:6:", "in no zone", "defaultMaterial"}));
+    EXPECT_EQ(errorOf(unzoned + "defaultMaterial sand;\n"), "");
 }

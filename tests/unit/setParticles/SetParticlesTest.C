@@ -157,7 +157,7 @@ TEST(SetParticlesRegions, DeleteAndMaterial) {
         const bool inCircle = std::hypot(x.x - 0.05, x.y - 0.05) <= 0.01;
         EXPECT_EQ(s.soil.material[i], inCircle ? 1 : 0);
         clay += inCircle;
-        if (s.soil.material[i] == 1) EXPECT_EQ(s.soil.rho[i], 1800.0);
+        if (s.soil.material[i] == 1) { EXPECT_EQ(s.soil.rho[i], 1800.0); }
         if (s.soil.U[i].x == 1.0) ++moving;
     }
     EXPECT_GT(clay, 70);

@@ -47,14 +47,14 @@ private:
 
 inline const char* kDictName = "system/setParticlesDict";
 
-inline ParticleSetup build(const std::string& text, const fs::path& caseDir = fs::temp_directory_path(),
+inline ParticleSetup build(const std::string& text, const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
                            bool fromMesh = false) {
     const Dictionary d = Dictionary::fromString(text, kDictName);
     return buildParticleSetup(d, SetupOptions{caseDir, fromMesh});
 }
 
 /// The message of the InputError that building from `text` throws ("" if none).
-inline std::string errorOf(const std::string& text, const fs::path& caseDir = fs::temp_directory_path(),
+inline std::string errorOf(const std::string& text, const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
                            bool fromMesh = false) {
     try {
         build(text, caseDir, fromMesh);

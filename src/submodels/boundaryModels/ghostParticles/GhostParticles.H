@@ -9,6 +9,11 @@ Description
         freeSlip: the same for the wall-normal component; tangential vB = vA
     with beta = min(betaMax, 1 + dB/dA), dA, dB the distances of A and B to
     the wall plane (dB stored per ghost by setParticles as wallDistance).
+    Stress: noSlip ghosts carry sigma_A (Bui et al. 2008); freeSlip ghosts carry
+    the mirror image R sigma_A R, R = I - 2nn, so the wall takes no shear
+    traction. (Copying sigma_A unmirrored at a free-slip wall feeds shear back
+    into the wall particles and grows without bound: measured, see the
+    granularColumn2D README.)
 
 Usage
     floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }

@@ -12,20 +12,7 @@ SymmetryPlane::SymmetryPlane(const Dictionary& d, const std::string& name, doubl
     n_ *= 1.0 / l;
 }
 
-SymmTensor SymmetryPlane::reflectTensor(const SymmTensor& s) const {
-    double R[3][3];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) R[a][b] = (a == b ? 1.0 : 0.0) - 2.0 * n_[a] * n_[b];
-    double out[3][3] = {};
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            double sum = 0;
-            for (int k = 0; k < 3; ++k)
-                for (int l = 0; l < 3; ++l) sum += R[a][k] * s(k, l) * R[l][b];
-            out[a][b] = sum;
-        }
-    return {out[0][0], out[0][1], out[0][2], out[1][1], out[1][2], out[2][2]};
-}
+SymmTensor SymmetryPlane::reflectTensor(const SymmTensor& s) const { return mirror(s, n_); }
 
 SGF_REGISTER(BoundaryModel, SymmetryPlane, "symmetryPlane")
 

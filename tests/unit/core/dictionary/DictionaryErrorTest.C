@@ -22,7 +22,7 @@ TEST(DictionaryErrors, MissingSemicolon) {
     EXPECT_HAS(fileError("missingSemicolon", 2), "missing ';' after entry 'a'?");
     EXPECT_HAS(fileError("missingSemicolonBrace", 5), "missing ';' after entry 'nu'?");
     EXPECT_HAS(fileError("missingSemicolonEof", 3), "missing ';' after entry 'b'? (reached the end of the file)");
-    EXPECT_HAS(fileError("missingSemicolonList", 6), "missing ';' after entry 'vertices'?");
+    EXPECT_HAS(parseError("v ((0 0 0)\n  (1 0 0))\nc 1;\n"), "t:2: missing ';' after entry 'v'?");
     EXPECT_HAS(parseError("a 1\nb 2;\n"), "t:1: missing ';' after entry 'a'?");
     EXPECT_HAS(parseError("s { a 1 }\n"), "t:1: missing ';' after entry 'a'? (found '}' on line 1)");
     EXPECT_HAS(parseError("a"), "t:1: missing ';' after entry 'a'?");
@@ -30,6 +30,22 @@ TEST(DictionaryErrors, MissingSemicolon) {
     const auto d = Dictionary::fromString("a 1\n  2\n  (3 4);\nb\n  c;\n");
     EXPECT_EQ(d.stream("a").size(), 6u);
     EXPECT_EQ(d.get<std::string>("b"), "c");
+}
+
+TEST(DictionaryErrors, MissingSemicolonAfterMultiLineValueIsFoundWhenReading) {
+    // OpenFOAM's layout "key\n(...)\nword ...;" is valid, so the parser accepts this file;
+    // reading either entry then points at the missing ';'
+    const std::string path = dictData("invalid/missingSemicolonList");
+    const auto d = Dictionary::fromFile(path);
+    EXPECT_HAS(inputErrorOf([&] { d.get<std::vector<Vec3>>("vertices"); }),
+               path + ":7: keyword 'vertices': unexpected 'convertToMeters' after the list (missing ';' after "
+                      "entry 'vertices'?)");
+    EXPECT_HAS(inputErrorOf([&] { d.get<double>("convertToMeters"); }),
+               "'convertToMeters' appears inside the value of entry 'vertices' at " + path +
+                   ":7: missing ';' before it?");
+    const auto e = Dictionary::fromString("a\n  1\nb 2;\n");
+    EXPECT_HAS(inputErrorOf([&] { e.get<double>("a"); }),
+               "expected a number, found '1 b 2' (missing ';' after entry 'a', before 'b' on line 3?)");
 }
 
 TEST(DictionaryErrors, UnbalancedBracesAndBrackets) {

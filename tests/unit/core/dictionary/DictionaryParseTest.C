@@ -197,3 +197,33 @@ TEST(DictionaryParse, CopiesAreDeep) {
     Dictionary m = std::move(c);
     EXPECT_DOUBLE_EQ(m.subDict("s").subDict("t").get<double>("b"), 2);
 }
+
+TEST(DictionaryParse, OpenFoamMultiLineLayouts) {
+    // from OpenFOAM's own templates (blockMeshDict, mixtureAdiabaticFlameTDict)
+    const auto d = Dictionary::fromString(
+        "boxMesh\n(10 10 1)\nsimpleGrading (1 1 1);\n"
+        "reactants\n3\n(\n    H2 0.29577\n    O2 0.14788\n    N2 0.55635\n)\nhydrogen;\n");
+    EXPECT_EQ(d.stream("boxMesh").size(), 11u);
+    EXPECT_EQ(d.stream("reactants").size(), 10u);
+}
+
+TEST(DictionaryParse, PatternKeys) {
+    const auto d = Dictionary::fromString(R"foam(
+        solvers
+        {
+            p { solver GAMG; tolerance 1e-6; }
+            "(U|k|epsilon)" { solver smoothSolver; tolerance 1e-5; }
+            "(U|k|epsilon)Final" { $U; relTol 0; }
+            "k.*" { solver PBiCG; }
+        }
+    )foam");
+    const auto& s = d.subDict("solvers");
+    EXPECT_EQ(s.subDict("U").get<std::string>("solver"), "smoothSolver");
+    EXPECT_EQ(s.subDict("kFinal").get<std::string>("solver"), "PBiCG"); // the last pattern wins
+    EXPECT_EQ(s.subDict("epsilonFinal").get<std::string>("solver"), "smoothSolver");
+    EXPECT_DOUBLE_EQ(s.subDict("UFinal").get<double>("relTol"), 0);
+    EXPECT_DOUBLE_EQ(s.subDict("UFinal").get<double>("tolerance"), 1e-5);
+    EXPECT_TRUE(s.found("epsilon"));
+    EXPECT_FALSE(s.found("omega"));
+    EXPECT_DOUBLE_EQ(d.get<double>("solvers/p/tolerance"), 1e-6);
+}

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""granularColumn2D validation: runout, deposit height and the undisturbed zone against the references.
+
+References (cases.md A.1, A.2):
+  * Lube et al. (2005) as the study's Eq. 2-23: (d_inf - d_i)/d_i = 1.6 a for a < 1.8  -> 0.360 m for a = 0.5
+  * Lube et al. (2005) as quoted by Lagree, Staron & Popinet (2011): 1.2 a          -> 0.320 m
+  * an undisturbed region (epsilonP = 0) stays at the initial height when a < 1.8 (Lube 2005; Bui 2008)
+Writes validation/result.txt (one line) and validation/granularColumn2D.png.
+"""
+import argparse
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+import sgfcase  # noqa: E402
+
+L0, H0 = 0.200, 0.100
+A = H0 / L0
+REF = {'Eq. 2-23 (1.6a)': L0 * (1 + 1.6 * A), 'Lagree 2011 (1.2a)': L0 * (1 + 1.2 * A)}
+EPS_UNDISTURBED = 1e-4   # accumulated plastic strain below this counts as undisturbed
+
+
+def wall_time(log='log.sphGeoFoam'):
+    try:
+        m = re.findall(r'ClockTime = ([0-9.]+)', open(log).read())
+        return float(m[-1]) if m else float('nan')
+    except OSError:
+        return float('nan')
+
+
+def analyse(dx_mm):
+    t = sgfcase.times('.')
+    c = sgfcase.read_cloud('.', t[-1][1])
+    x = c['positions']
+    eps = c['epsilonP']
+    dx = dx_mm * 1e-3
+    front = x[:, 0].max() + 0.5 * dx
+    height = x[:, 1].max() + 0.5 * dx
+    und = eps < EPS_UNDISTURBED
+    und_top = x[und, 1].max() + 0.5 * dx if und.any() else 0.0
+    und_right = x[und & (x[:, 1] > H0 - 2 * dx), 0].max() if (und & (x[:, 1] > H0 - 2 * dx)).any() else 0.0
+    res = dict(time=t[-1][0], n=len(x), front=front, height=height, und_frac=und.mean(),
+               und_top=und_top, und_right=und_right, wall=wall_time())
+    return c, res
+
+
+def plot(c, res, dx_mm, png):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    x = c['positions']
+    eps = c['epsilonP']
+    fig, ax = plt.subplots(figsize=(9, 3.6))
+    sc = ax.scatter(x[:, 0], x[:, 1], c=np.clip(eps, 0, 0.5), s=4, cmap='viridis')
+    ax.scatter(x[eps < EPS_UNDISTURBED, 0], x[eps < EPS_UNDISTURBED, 1], s=4, c='navy', label='undisturbed (epsilonP = 0)')
+    ax.plot([0, L0, L0], [H0, H0, 0], 'k--', lw=1, label='initial column')
+    for (name, d), col in zip(REF.items(), ['r', 'm']):
+        ax.axvline(d, color=col, ls=':', label='runout %s: %.3f m' % (name, d))
+    ax.axvline(res['front'], color='k', lw=1, label='SPH runout %.3f m' % res['front'])
+    ax.set_aspect('equal')
+    ax.set_xlim(-0.01, max(0.42, res['front'] + 0.02))
+    ax.set_ylim(-0.005, 0.115)
+    ax.set_xlabel('x [m]')
+    ax.set_ylabel('y [m]')
+    ax.set_title('granularColumn2D, dx = %g mm, t = %g s: final deposit coloured by epsilonP' % (dx_mm, res['time']))
+    fig.colorbar(sc, ax=ax, label='epsilonP', fraction=0.03)
+    ax.legend(fontsize=7, loc='upper right')
+    fig.tight_layout()
+    fig.savefig(png, dpi=130)
+
+
+def sweep_plot(path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = np.array([l.split() for l in open(path) if l.strip() and not l.startswith('#')], dtype=float)
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    ref = REF['Eq. 2-23 (1.6a)']
+    ax.plot(rows[:, 5], 100 * np.abs(rows[:, 2] - ref) / ref, 'o-')
+    for r in rows:
+        ax.annotate('dx %g mm' % r[0], (r[5], 100 * abs(r[2] - ref) / ref), fontsize=8)
+    ax.set_xscale('log')
+    ax.set_xlabel('wall time [s] (2 cores)')
+    ax.set_ylabel('runout error vs Eq. 2-23 [%]')
+    ax.set_title('granularColumn2D: speed against error')
+    fig.tight_layout()
+    fig.savefig('validation/speedError.png', dpi=130)
+    print(open(path).read())
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--dx', type=float, default=2.5, help='particle spacing [mm]')
+    ap.add_argument('--sweep', help='plot a sweep file instead')
+    ap.add_argument('--tolerance', type=float, default=0.25, help='allowed relative runout error vs Eq. 2-23')
+    a = ap.parse_args()
+    if a.sweep:
+        sweep_plot(a.sweep)
+        return 0
+    c, r = analyse(a.dx)
+    print('granularColumn2D at t = %g s, dx = %g mm, %d particles, wall time %.1f s' % (r['time'], a.dx, r['n'], r['wall']))
+    for name, d in REF.items():
+        print('  runout %.4f m against %s %.4f m: error %+.1f %%' % (r['front'], name, d, 100 * (r['front'] - d) / d))
+    print('  deposit height %.4f m (initial %.3f m)' % (r['height'], H0))
+    print('  undisturbed zone (epsilonP < %g): %.1f %% of the particles, top at %.4f m (initial height %.3f m),'
+          ' reaching x = %.4f m along the top' % (EPS_UNDISTURBED, 100 * r['und_frac'], r['und_top'], H0, r['und_right']))
+    ref = REF['Eq. 2-23 (1.6a)']
+    with open('validation/result.txt', 'w') as f:
+        f.write('# dx_mm nParticles runout_m errEq223_pct errLagree_pct wall_s undisturbedFraction undisturbedTop_m\n')
+        f.write('%g %d %.5f %.2f %.2f %.2f %.4f %.5f\n' % (
+            a.dx, r['n'], r['front'], 100 * (r['front'] - ref) / ref,
+            100 * (r['front'] - REF['Lagree 2011 (1.2a)']) / REF['Lagree 2011 (1.2a)'], r['wall'], r['und_frac'], r['und_top']))
+    plot(c, r, a.dx, 'validation/granularColumn2D.png')
+    ok = abs(r['front'] - ref) / ref <= a.tolerance and r['und_frac'] > 0.05 and abs(r['und_top'] - H0) < 2e-3 * max(1, a.dx)
+    print('  result: %s (runout within %.0f %% of Eq. 2-23 and an undisturbed zone at the initial height)'
+          % ('PASS' if ok else 'FAIL', 100 * a.tolerance))
+    return 0 if ok else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
