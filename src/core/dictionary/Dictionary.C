@@ -214,7 +214,7 @@ std::string Dictionary::toString(int indent) const {
     std::string out;
     for (std::size_t k = 0; k < entries_.size(); ++k) {
         const Entry& e = entries_[k];
-        const std::string key = isPlainWord(e.key) ? e.key : quoted(e.key);
+        const std::string key = !e.quotedKey && isPlainWord(e.key) ? e.key : quoted(e.key);
         if (e.dict) {
             out += pad + key + "\n" + pad + "{\n" + e.dict->toString(indent + 1) + pad + "}\n";
             if (indent == 0 && k + 1 < entries_.size()) out += "\n";
@@ -314,7 +314,7 @@ const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& ke
     for (const auto& e : es)
         if (e.key == key) return &e;
     for (auto it = es.rbegin(); it != es.rend(); ++it) {
-        if (it->key.find_first_of("()|*+?[") == std::string::npos) continue;
+        if (!it->quotedKey) continue;
         try {
             if (std::regex_match(key, std::regex(it->key, std::regex::extended))) return &*it;
         } catch (const std::regex_error&) { // not a pattern after all

@@ -116,6 +116,7 @@ public:
         SourcePos pos;
         TokenList tokens;                 ///< for primitive entries
         std::shared_ptr<Dictionary> dict; ///< for dictionary entries
+        bool quotedKey = false; ///< key was a quoted string: a regular expression ("(U|k).*")
     };
     const std::vector<Entry>& entries() const { return entries_; }
     std::vector<Entry>& entries() { return entries_; }

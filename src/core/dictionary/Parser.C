@@ -134,7 +134,12 @@ private:
             if (t.isPunct(';')) continue;
             if (t.isWord() && t.text[0] == '#') directive(d, c, t, depth);
             else if (t.isWord() && t.text[0] == '$') mergeVariable(d, t);
-            else if (t.isWord() || t.kind == Token::Kind::string) parseEntry(d, c, t, depth);
+            else if (depth > 0 && !open && t.text == "FoamFile") { // header of an included file
+                Dictionary scratch;
+                scratch.parent = &d;
+                parseEntry(scratch, c, t, depth);
+                forget(scratch);
+            } else if (t.isWord() || t.kind == Token::Kind::string) parseEntry(d, c, t, depth);
             else
                 fail(t.pos, "expected a keyword" + inScope(d) + ", found '" + tokenText(t) + "'");
         }
@@ -155,7 +160,7 @@ private:
                 nd->setScope(joinScope(d.scope(), key.text));
                 nd->setPos(key.pos);
                 target = nd.get();
-                replaceOrAppend(d, Entry{key.text, key.pos, {}, nd});
+                replaceOrAppend(d, Entry{key.text, key.pos, {}, nd, key.kind == Token::Kind::string});
             }
             target->parent = &d;
             recordLiteral(d, key);
@@ -165,7 +170,7 @@ private:
         std::shared_ptr<Dictionary> dictValue;
         TokenList v = collectValue(d, c, key, dictValue);
         if (dictValue) rescope(*dictValue, joinScope(d.scope(), key.text));
-        replaceOrAppend(d, Entry{key.text, key.pos, std::move(v), dictValue});
+        replaceOrAppend(d, Entry{key.text, key.pos, std::move(v), dictValue, key.kind == Token::Kind::string});
         recordLiteral(d, key);
     }
 

@@ -97,7 +97,8 @@ private:
             if (c == '\\' && at(i_ + 1) == '"') {
                 v += '"';
                 i_ += 2;
-            } else if (c == '\\' && at(i_ + 1) == '\n') { // line continuation
+            } else if (c == '\\' && at(i_ + 1) == '\n') { // escaped newline: kept (as OpenFOAM does)
+                v += '\n';
                 ++line_;
                 i_ += 2;
             } else if (c == '\\' && at(i_ + 1) == '\\') { // kept as is (as OpenFOAM does)
@@ -244,7 +245,7 @@ TokenList tokenize(const std::string& text, const std::shared_ptr<const std::str
 std::string quoted(const std::string& s) {
     std::string r = "\"";
     for (char c : s) {
-        if (c == '"') r += '\\';
+        if (c == '"' || c == '\n') r += '\\';
         r += c;
     }
     return r + '"';

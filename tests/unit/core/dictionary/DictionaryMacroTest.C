@@ -171,8 +171,11 @@ TEST(DictionaryInclude, FilesRelativeToTheIncludingFile) {
     EXPECT_DOUBLE_EQ(defaults.get<double>("nu"), 0.25); // merged into the included dictionary
     EXPECT_DOUBLE_EQ(defaults.get<double>("E"), 1e7);
     EXPECT_DOUBLE_EQ(d.get<double>("rho0"), 1850); // overrides the included value
-    EXPECT_NE(defaults.keyPos("dilatant").str().find("include/moreDefaults:2"), std::string::npos)
+    EXPECT_NE(defaults.keyPos("dilatant").str().find("include/moreDefaults:13"), std::string::npos)
         << defaults.keyPos("dilatant").str();
+    // the FoamFile header of an included file is dropped; the including file's one stays
+    EXPECT_FALSE(defaults.found("FoamFile"));
+    EXPECT_EQ(d.subDict("FoamFile").get<std::string>("object"), "cloudProperties");
 }
 
 TEST(DictionaryInclude, OptionalAndMissingIncludes) {

@@ -226,4 +226,10 @@ TEST(DictionaryParse, PatternKeys) {
     EXPECT_TRUE(s.found("epsilon"));
     EXPECT_FALSE(s.found("omega"));
     EXPECT_DOUBLE_EQ(d.get<double>("solvers/p/tolerance"), 1e-6);
+    // only quoted keys are patterns, and they stay quoted when written
+    const auto w = Dictionary::fromString("div((phi|U),k) a;\n\"(U|k)\" b;\n");
+    EXPECT_FALSE(w.found("divphi,k"));
+    EXPECT_TRUE(w.found("div((phi|U),k)"));
+    EXPECT_TRUE(w.found("k"));
+    EXPECT_EQ(w.toString(), "div((phi|U),k)  a;\n\"(U|k)\"         b;\n");
 }
