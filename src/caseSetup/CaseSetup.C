@@ -45,7 +45,7 @@ int indexOf(std::vector<std::string>& names, const std::string& n) {
 } // namespace
 
 ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
-    d.checkKeywords({"convertToMeters", "scale", "dimension", "particleSpacing", "vertices", "blocks", "edges",
+    d.checkKeywordsAllowingVariables({"convertToMeters", "scale", "dimension", "particleSpacing", "vertices", "blocks", "edges",
                      "boundary", "patches", "defaultPatch", "mergePatchPairs", "materials", "defaultMaterial",
                      "density", "initialStress", "regions", "walls"});
     ParticleSetup s;

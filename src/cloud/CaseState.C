@@ -22,7 +22,12 @@ std::string wordList(const std::vector<std::string>& w) {
     for (std::size_t i = 0; i < w.size(); ++i) s += (i ? " " : "") + w[i];
     return s + ")";
 }
-fs::path h5Path(const fs::path& caseDir) { return caseDir / (fs::absolute(caseDir).lexically_normal().filename().string() + ".h5"); }
+/// <case>/<caseName>.h5, the run's HDF5 file (caseName: the case folder's own name).
+fs::path h5Path(const fs::path& caseDir) {
+    fs::path abs = fs::absolute(caseDir).lexically_normal();
+    if (abs.filename().empty()) abs = abs.parent_path(); // "case/" and "." end in a separator
+    return caseDir / (abs.filename().string() + ".h5");
+}
 } // namespace
 
 CloudGeometry readCloudGeometry(const fs::path& timeDir, const std::string& cloud) {

@@ -75,6 +75,21 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     } else {
         f_.x0 = f_.x;
     }
+    // rates of the last evaluation, written with the state: the leap-frog predictor of the
+    // first step after a restart needs them to reproduce the uninterrupted run
+    {
+        auto* a = soil.findVector("dvdt");
+        auto* dr = soil.findScalar("drhodt");
+        auto* e = soil.findSymmTensor("strainRate");
+        auto* w = soil.findVector("spin");
+        if (a && dr && e && w) {
+            std::copy(require(a, n, "dvdt").begin(), a->end(), f_.dvdt.begin());
+            std::copy(require(dr, n, "drhodt").begin(), dr->end(), f_.drhodt.begin());
+            std::copy(require(e, n, "strainRate").begin(), e->end(), f_.strainRate.begin());
+            std::copy(require(w, n, "spin").begin(), w->end(), f_.spin.begin());
+            ratesValid_ = true;
+        }
+    }
     setupMaterials(props);
     // model state written with the time folder is restored
     for (auto& kv : f_.scalarState)
@@ -216,6 +231,7 @@ void SphCloud::refreshImages() {
 }
 
 void SphCloud::computeRates() {
+    ratesValid_ = true;
     {
         Stopwatch sw(times_.neighbour);
         if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
@@ -368,8 +384,13 @@ CloudData SphCloud::soilData() const {
     c.scalarFields = {{"rho", std::vector<double>(f_.rho.begin(), f_.rho.begin() + n)},
                       {"mass", std::vector<double>(f_.m.begin(), f_.m.begin() + n)}};
     for (const auto& kv : f_.scalarState) c.scalarFields.push_back(kv);
-    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin(), f_.v.begin() + n)}, {"displacement", disp}};
-    c.symmTensorFields = {{"sigma", std::vector<SymmTensor>(f_.sigma.begin(), f_.sigma.begin() + n)}};
+    c.scalarFields.push_back({"drhodt", std::vector<double>(f_.drhodt.begin(), f_.drhodt.begin() + n)});
+    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin(), f_.v.begin() + n)},
+                      {"displacement", disp},
+                      {"dvdt", std::vector<Vec3>(f_.dvdt.begin(), f_.dvdt.begin() + n)},
+                      {"spin", std::vector<Vec3>(f_.spin.begin(), f_.spin.begin() + n)}};
+    c.symmTensorFields = {{"sigma", std::vector<SymmTensor>(f_.sigma.begin(), f_.sigma.begin() + n)},
+                          {"strainRate", std::vector<SymmTensor>(f_.strainRate.begin(), f_.strainRate.begin() + n)}};
     for (const auto& kv : f_.tensorState) c.symmTensorFields.push_back(kv);
     return c;
 }

@@ -69,7 +69,12 @@ public:
     void saveState() override;
     void restoreState() override;
 
+    /// True when the rate fields hold an evaluation (computed, or read with a restart state).
+    bool ratesValid() const { return ratesValid_; }
+
     // ---- output and restart ----
+    /// State and last rates of the soil (U, sigma, rho, mass, material, origId, displacement,
+    /// model state, dvdt, drhodt, strainRate, spin).
     CloudData soilData() const;
     CloudData wallsData() const;
     double integratorMemory() const { return integrator_->memory(); }
@@ -124,7 +129,7 @@ private:
     std::vector<SymmTensor> P_;
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
-    bool hasGhost_ = false, hasRepulsive_ = false;
+    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
     PhaseTimes times_;
     // saved state for two-stage integrators
     std::vector<Vec3> v0_;

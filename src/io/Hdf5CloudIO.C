@@ -230,7 +230,8 @@ std::vector<std::string> hdf5ListClouds(const fs::path& h5file, const std::strin
     h5::QuietErrors quiet;
     Handle f = openFile(h5file, false);
     try {
-        const h5::TimeGroup& t = findTime(h5::timeGroups(f), timeName);
+        const auto ts = h5::timeGroups(f);
+        const h5::TimeGroup& t = findTime(ts, timeName);
         Handle g(H5Gopen2(f, t.group.c_str(), H5P_DEFAULT), H5Gclose);
         std::vector<std::string> out;
         for (const std::string& n : h5::linkNames(g))

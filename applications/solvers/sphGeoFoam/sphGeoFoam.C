@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
     long steps = 0;
     double lastReport = -1e30;
     std::string limiter;
-    if (f.nSoil > 0) cloud.computeRates(); // rates for the first time step estimate
+    if (f.nSoil > 0 && !cloud.ratesValid()) cloud.computeRates(); // for the first time step estimate
     while (runTime.running()) {
         for (const auto& w : cloud.removeWalls(runTime.value()))
             std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;

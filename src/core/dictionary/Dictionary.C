@@ -310,9 +310,13 @@ void rescope(Dictionary& d, const std::string& scope) {
 }
 
 const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& key) {
-    const auto& es = d.entries();
-    for (const auto& e : es)
+    for (const auto& e : d.entries())
         if (e.key == key) return &e;
+    return findPattern(d, key);
+}
+
+const Dictionary::Entry* findPattern(const Dictionary& d, const std::string& key) {
+    const auto& es = d.entries();
     for (auto it = es.rbegin(); it != es.rend(); ++it) {
         if (!it->quotedKey) continue;
         try {

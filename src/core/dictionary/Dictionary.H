@@ -99,6 +99,10 @@ public:
     /// Error for any key not in `allowed`, with "did you mean '...'?".
     void checkKeywords(std::initializer_list<std::string_view> allowed) const;
     void checkKeywords(const std::vector<std::string>& allowed) const;
+    /// As checkKeywords, but a primitive entry whose name is not close to any allowed keyword is
+    /// taken as a user variable (`dx 2; L #eval{100*$dx};`, as blockMeshDict users write);
+    /// a near-miss such as 'particleSpacng' is still an error with "did you mean".
+    void checkKeywordsAllowingVariables(const std::vector<std::string>& allowed) const;
 
     /// Throw an InputError located at `key` (or at the dictionary if key is empty).
     [[noreturn]] void error(const std::string& key, const std::string& msg) const;

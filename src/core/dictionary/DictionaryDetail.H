@@ -54,6 +54,8 @@ std::string listNames(const std::vector<std::string>& names, std::size_t max = 3
 /// Entry named key: an exact match, else the last pattern key matching it (OpenFOAM's
 /// "(U|k|epsilon)" regular-expression keys), else nullptr.
 const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& key);
+/// The last quoted (pattern) key of d that matches key, else nullptr.
+const Dictionary::Entry* findPattern(const Dictionary& d, const std::string& key);
 /// " (missing ';' before 'b' on line 3?)" when a word starts a later line of the value t
 /// (for messages about entry key), else "".
 std::string missingSemicolonHint(const TokenList& t, const std::string& key);

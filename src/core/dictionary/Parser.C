@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <unordered_map>
 #include <sstream>
 
 namespace sgf::dictionaryDetail {
@@ -29,12 +30,6 @@ bool readWholeFile(const fs::path& p, std::string& text) {
     return true;
 }
 
-Entry* findLocal(Dictionary& d, const std::string& key) {
-    for (auto& e : d.entries())
-        if (e.key == key) return &e;
-    return nullptr;
-}
-
 std::vector<std::string> keysOf(const Dictionary& d) {
     std::vector<std::string> r;
     for (const auto& e : d.entries()) r.push_back(e.key);
@@ -55,14 +50,15 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 struct Cursor {
-    const TokenList& t;
+    TokenList& t; // value tokens are moved out of it into the entries
     std::shared_ptr<const std::string> file;
     int lastLine;
     std::size_t i = 0;
     bool atEnd() const { return i >= t.size(); }
     const Token& peek() const { return t[i]; }
     const Token& next() { return t[i++]; }
-    SourcePos eofPos() const { return SourcePos{file, lastLine}; }
+    Token& take() { return t[i++]; }
+    SourcePos at(int line) const { return SourcePos{file, line}; }
 };
 
 class Parser {
@@ -72,7 +68,7 @@ public:
 
     void parseText(Dictionary& d, const std::string& text, const std::shared_ptr<const std::string>& file,
                    int depth) {
-        const TokenList toks = tokenize(text, file);
+        TokenList toks = tokenize(text, file);
         int lines = 1;
         for (char c : text) lines += c == '\n';
         if (!text.empty() && text.back() == '\n') --lines;
@@ -85,6 +81,26 @@ private:
     /// Literal keys per dictionary: where they were written. The file pointer identifies one
     /// reading of one file, so a second literal definition from the same reading is a duplicate.
     std::map<const Dictionary*, std::map<std::string, SourcePos>> literal_;
+    /// Position of each key in the dictionaries being read (built when first needed).
+    std::unordered_map<const Dictionary*, std::unordered_map<std::string, std::size_t>> index_;
+
+    std::unordered_map<std::string, std::size_t>& indexOf(const Dictionary& d) {
+        const auto it = index_.find(&d);
+        if (it != index_.end()) return it->second;
+        auto& m = index_[&d];
+        for (std::size_t k = 0; k < d.entries().size(); ++k) m.emplace(d.entries()[k].key, k);
+        return m;
+    }
+    Entry* findLocal(Dictionary& d, const std::string& key) {
+        auto& m = indexOf(d);
+        const auto it = m.find(key);
+        return it == m.end() ? nullptr : &d.entries()[it->second];
+    }
+    /// For $variables: the exact key, else a matching pattern key ("(U|k)").
+    const Entry* findVar(const Dictionary& d, const std::string& key) {
+        if (const Entry* e = findLocal(const_cast<Dictionary&>(d), key)) return e;
+        return findPattern(d, key);
+    }
 
     [[noreturn]] static void fail(const SourcePos& p, const std::string& msg) {
         throw InputError(p.str() + ": " + msg);
@@ -93,6 +109,7 @@ private:
 
     void forget(const Dictionary& d) {
         literal_.erase(&d);
+        index_.erase(&d);
         for (const auto& e : d.entries())
             if (e.dict) forget(*e.dict);
     }
@@ -103,6 +120,7 @@ private:
             if (ex->dict && ex->dict != e.dict) forget(*ex->dict);
             *ex = std::move(e);
         } else {
+            indexOf(d)[e.key] = d.entries().size();
             d.entries().push_back(std::move(e));
         }
     }
@@ -176,56 +194,65 @@ private:
 
     TokenList collectValue(Dictionary& d, Cursor& c, const Token& key, std::shared_ptr<Dictionary>& dictValue) {
         TokenList out;
-        std::vector<const Token*> open;
-        const Token* prev = &key;
+        { // size it: tokens up to the ';' that ends the entry (a guess when brackets are wrong)
+            std::size_t j = c.i;
+            for (int depth = 0; j < c.t.size() && !(depth == 0 && c.t[j].isPunct(';')); ++j)
+                depth += c.t[j].isPunct('(') || c.t[j].isPunct('[') || c.t[j].isPunct('{')   ? 1
+                         : c.t[j].isPunct(')') || c.t[j].isPunct(']') || c.t[j].isPunct('}') ? -1
+                                                                                             : 0;
+            out.reserve(j - c.i);
+        }
+        std::vector<std::pair<char, int>> open; // bracket, line
+        int prevLine = key.pos.line;
         std::size_t nRaw = 0;
         const std::string missing = "missing ';' after entry '" + key.text + "'?";
         const bool sameLineStart = !c.atEnd() && c.peek().pos.line == key.pos.line;
         for (;;) {
             if (c.atEnd()) {
                 if (!open.empty())
-                    fail(open.back()->pos, "unbalanced brackets: '" + open.back()->text + "' in entry '" +
-                                               key.text + "' is never closed (reached the end of the file)");
-                fail(prev->pos, missing + " (reached the end of the file)");
+                    fail(c.at(open.back().second), "unbalanced brackets: '" + std::string(1, open.back().first) +
+                                                       "' in entry '" + key.text +
+                                                       "' is never closed (reached the end of the file)");
+                fail(c.at(prevLine), missing + " (reached the end of the file)");
             }
-            const Token& t = c.peek();
+            const Token& p = c.peek();
             if (open.empty()) {
-                if (t.isPunct(';')) {
+                if (p.isPunct(';')) {
                     c.next();
                     return out;
                 }
-                if (t.isPunct('}'))
-                    fail(prev->pos, missing + " (found '}' on line " + std::to_string(t.pos.line) + ")");
+                if (p.isPunct('}'))
+                    fail(c.at(prevLine), missing + " (found '}' on line " + std::to_string(p.pos.line) + ")");
                 // A value that starts on the keyword's line and goes on with a word at the start
                 // of a later line is most likely two entries ("a 1\nb 2;"). OpenFOAM's multi-line
                 // layout ("boxMesh\n(1 2 3)\nsimpleGrading (1 1 1);") starts on a new line.
-                if (nRaw > 0 && sameLineStart && t.pos.line > prev->pos.line && t.isWord())
-                    fail(prev->pos, missing + " (the value goes on with '" + t.text + "' on line " +
-                                        std::to_string(t.pos.line) + ")");
+                if (nRaw > 0 && sameLineStart && p.pos.line > prevLine && p.isWord())
+                    fail(c.at(prevLine), missing + " (the value goes on with '" + p.text + "' on line " +
+                                             std::to_string(p.pos.line) + ")");
             }
-            c.next();
+            Token& t = c.take();
             ++nRaw;
-            prev = &t;
+            prevLine = t.pos.line;
             if (t.isPunct('(') || t.isPunct('[') || t.isPunct('{')) {
-                open.push_back(&t);
-                out.push_back(t);
+                open.emplace_back(t.text[0], t.pos.line);
+                out.push_back(std::move(t));
             } else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) {
                 const char want = t.text[0] == ')' ? '(' : t.text[0] == ']' ? '[' : '{';
                 if (open.empty())
                     fail(t.pos, "unbalanced brackets: '" + t.text + "' without a matching '" +
                                     std::string(1, want) + "' in entry '" + key.text + "'");
-                if (!open.back()->isPunct(want))
-                    fail(t.pos, "unbalanced brackets: '" + t.text + "' does not match '" + open.back()->text +
-                                    "' opened at line " + std::to_string(open.back()->pos.line) + " in entry '" +
-                                    key.text + "'");
+                if (open.back().first != want)
+                    fail(t.pos, "unbalanced brackets: '" + t.text + "' does not match '" +
+                                    std::string(1, open.back().first) + "' opened at line " +
+                                    std::to_string(open.back().second) + " in entry '" + key.text + "'");
                 open.pop_back();
-                out.push_back(t);
+                out.push_back(std::move(t));
             } else if (t.isPunct(';')) {
-                if (!open.back()->isPunct('{'))
-                    fail(t.pos, "unbalanced brackets: '" + open.back()->text + "' opened at line " +
-                                    std::to_string(open.back()->pos.line) + " in entry '" + key.text +
+                if (open.back().first != '{')
+                    fail(t.pos, "unbalanced brackets: '" + std::string(1, open.back().first) + "' opened at line " +
+                                    std::to_string(open.back().second) + " in entry '" + key.text +
                                     "' is not closed before ';'");
-                out.push_back(t);
+                out.push_back(std::move(t));
             } else if (t.isWord() && t.text[0] == '$') {
                 const Entry& e = lookup(d, t, "entry '" + key.text + "'" + where(d));
                 if (e.dict) {
@@ -250,7 +277,7 @@ private:
                 fail(t.pos, "'" + t.text + "' cannot be used inside the value of entry '" + key.text +
                                 "' (missing ';' before it?)");
             } else {
-                out.push_back(t);
+                out.push_back(std::move(t));
             }
         }
     }
@@ -319,7 +346,7 @@ private:
                     cur = cur->parent;
                     continue;
                 }
-                e = findMatching(*cur, p);
+                e = findVar(*cur, p);
                 if (!e)
                     return undefined(p, "no entry '" + p + "' in " +
                                                (cur->scope().empty() ? "the top level" : "'" + cur->scope() + "'"),
@@ -345,13 +372,13 @@ private:
         // plain name: this dictionary, then the enclosing ones
         std::vector<std::string> visible;
         for (const Dictionary* p = &d; p; p = p->parent) {
-            if (const Entry* e = findMatching(*p, name)) return *e;
+            if (const Entry* e = findVar(*p, name)) return *e;
             for (const auto& k : keysOf(*p)) visible.push_back(k);
         }
         if (name.find('.') != std::string::npos) { // a.b.c: first part in scope, then down
             const auto parts = split(name, '.');
             for (const Dictionary* p = &d; p; p = p->parent)
-                if (const Entry* e = findMatching(*p, parts[0]); e && e->dict)
+                if (const Entry* e = findVar(*p, parts[0]); e && e->dict)
                     return descend(e->dict.get(), parts, 1);
         }
         return undefined(name, "'" + name + "' is not defined in this or an enclosing dictionary", visible);
@@ -411,6 +438,7 @@ private:
                     if (it->key == k) {
                         if (it->dict) forget(*it->dict);
                         es.erase(it);
+                        index_.erase(&d);
                         break;
                     }
                 literal_[&d].erase(k);

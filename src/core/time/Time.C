@@ -107,7 +107,6 @@ std::string Time::timeName(double t) const {
 void Time::setRestart(double t, long index, double dt) {
     time_ = t;
     index_ = index;
-    startIndex_ = index;
     if (dt > 0) deltaT_ = dt;
     if (writeControl_ == WriteControl::timeStep)
         lastWriteSlot_ = index / std::max(1L, std::lround(writeInterval_));
@@ -117,7 +116,7 @@ void Time::setRestart(double t, long index, double dt) {
 
 double Time::chooseDeltaT(double stable) {
     double dt = adjustTimeStep_ ? std::min(stable, maxDeltaT_) : deltaTRequested_;
-    if (adjustTimeStep_ && index_ > startIndex_) dt = std::min(dt, 1.2 * deltaT_); // no sudden growth
+    if (adjustTimeStep_ && index_ > 0) dt = std::min(dt, 1.2 * deltaT_); // no sudden growth (also after a restart)
     if (writeControl_ == WriteControl::adjustableRunTime && adjustTimeStep_) {
         const double next = (lastWriteSlot_ + 1) * writeInterval_;
         const double left = next - time_;

@@ -82,7 +82,7 @@ private:
     std::filesystem::file_time_type controlDictStamp_;
     double time_ = 0, startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaTRequested_ = 0;
     double maxCo_ = 0.3, maxDeltaT_ = 1e30, writeInterval_ = 1;
-    long index_ = 0, startIndex_ = 0;
+    long index_ = 0;
     std::string startTimeName_;
     WriteControl writeControl_ = WriteControl::timeStep;
     StopAt stopAt_ = StopAt::endTime;

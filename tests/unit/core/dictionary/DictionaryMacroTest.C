@@ -2,6 +2,7 @@
 #include "DictionaryTestUtil.H"
 
 #include <cmath>
+#include <cstdlib>
 
 using sgf::Dictionary;
 using sgfTest::dictData;
@@ -185,4 +186,17 @@ TEST(DictionaryInclude, OptionalAndMissingIncludes) {
     const auto d = Dictionary::fromString("s {\n#include \"" + inc + "\"\n}\n");
     EXPECT_FALSE(d.subDict("s").get<bool>("dilatant"));
     EXPECT_HAS(parseError("#include\n"), "t:1: #include: expected a file name");
+}
+
+TEST(DictionaryInclude, EnvironmentVariablesInFileNames) {
+    ::setenv("SGF_DICT_TEST_DIR", (std::string(SGF_TEST_DATA) + "/dictionary/valid").c_str(), 1);
+    const auto d = Dictionary::fromString("#include \"${SGF_DICT_TEST_DIR}/include/moreDefaults\"\n");
+    EXPECT_FALSE(d.get<bool>("dilatant"));
+    // without FOAM_CASE set, $FOAM_CASE is the folder above the top file's folder
+    ::unsetenv("FOAM_CASE");
+    const auto e = Dictionary::fromString("#include \"$FOAM_CASE/valid/include/moreDefaults\"\n",
+                                          dictData("valid/top"));
+    EXPECT_FALSE(e.get<bool>("dilatant"));
+    EXPECT_HAS(parseError("#include \"$SGF_NO_SUCH_VARIABLE/x\"\n"),
+               "t:1: undefined environment variable '$SGF_NO_SUCH_VARIABLE' in #include file name");
 }

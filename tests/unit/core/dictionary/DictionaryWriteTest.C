@@ -40,6 +40,15 @@ TEST(DictionaryWrite, ToStringRoundTripOfTheTestCase) {
     EXPECT_EQ(back.toString(), text); // writing is stable
 }
 
+TEST(DictionaryWrite, StringsWithQuotesAndNewlinesRoundTrip) {
+    // as in OpenFOAM, a backslash before a newline keeps the newline in the string
+    const auto d = Dictionary::fromString("a \"line 1\\\nline \\\"2\\\"\";\nb 1;\n");
+    EXPECT_EQ(d.get<std::string>("a"), "line 1\nline \"2\"");
+    EXPECT_EQ(d.keyPos("b").line, 3);
+    const auto back = Dictionary::fromString(d.toString());
+    EXPECT_EQ(back.get<std::string>("a"), "line 1\nline \"2\"");
+}
+
 TEST(DictionaryWrite, ToStringFormat) {
     const auto d = Dictionary::fromString("a 1;\ns { b (1 2 3); t { c \"x y\"; } }\n\"odd key\" 2;\nempty;\n");
     EXPECT_EQ(d.toString(),

@@ -1,0 +1,20 @@
+# Shared by the regression scripts (sourced; not itself a test: ctest runs *.sh only).
+# Puts the built applications on PATH and makes a scratch copy of a tutorial.
+[ -n "${SGF_BUILD_DIR:-}" ] || { echo "SGF_BUILD_DIR not set (run through ctest)"; exit 77; }
+export PATH="$SGF_BUILD_DIR:$PATH"
+export SGF_PROJECT_DIR="$SGF_SOURCE_DIR"
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+for app in setParticles sphGeoFoam; do
+    command -v $app >/dev/null || { echo "SKIP: $app is not built"; exit 77; }
+done
+scratchCase() {  # scratchCase TUTORIAL -> prints a fresh copy's path
+    local d
+    d=$(mktemp -d /tmp/sgf-test.XXXXXX)
+    cp -r "$SGF_SOURCE_DIR/tutorials/$1/." "$d/"
+    (cd "$d" && rm -rf [0-9]* postProcessing log.* constant/polyMesh)
+    echo "$d"
+}
+setEntry() {  # setEntry FILE KEY VALUE  (top-level "key value;" line)
+    sed -i "s|^$2 .*|$2 $3;|" "$1"
+    grep -q "^$2 $3;" "$1" || { echo "setEntry: no '$2' in $1"; exit 1; }
+}

@@ -1,0 +1,19 @@
+#!/bin/bash
+# runTimeModifiable: editing controlDict during the run takes effect (a new endTime ends it early).
+set -u
+. "$(dirname "$0")/caseTools.bash"
+c=$(scratchCase granularColumn2D)
+trap 'rm -rf "$c"' EXIT
+cd "$c"
+echo "dx 5;" > system/resolution
+setEntry system/controlDict endTime 100
+setEntry system/controlDict writeInterval 50
+setParticles > log.setParticles 2>&1 || exit 1
+sphGeoFoam > log.sphGeoFoam 2>&1 & pid=$!
+sleep 3
+setEntry system/controlDict endTime 0.002
+for i in $(seq 1 60); do kill -0 $pid 2>/dev/null || break; sleep 1; done
+if kill -0 $pid 2>/dev/null; then kill -KILL $pid; echo "run did not stop after endTime was lowered"; exit 1; fi
+wait $pid || { tail log.sphGeoFoam; exit 1; }
+grep -q "Re-read" log.sphGeoFoam || { echo "no re-read message"; tail log.sphGeoFoam; exit 1; }
+echo "endTime change took effect: $(grep Re-read log.sphGeoFoam | head -1)"
