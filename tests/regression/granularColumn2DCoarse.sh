@@ -8,6 +8,7 @@ c=$(scratchCase granularColumn2D)
 trap 'rm -rf "$c"' EXIT
 cd "$c"
 echo "dx 5;" > system/resolution
+setEntry system/controlDict endTime 0.7
 setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
 sphGeoFoam > log.sphGeoFoam 2>&1 || { tail -30 log.sphGeoFoam; exit 1; }
 grep -q "^End" log.sphGeoFoam || { echo "solver did not finish"; exit 1; }
