@@ -17,6 +17,7 @@ Description
 #include "submodels/artificialViscosity/ArtificialViscosity.H"
 #include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
+#include "submodels/kernels/Kernel.H"
 
 #include <vector>
 
@@ -33,6 +34,7 @@ struct WallPairParams {
 };
 
 struct InteractionInput {
+    const KernelTable* kernel = nullptr; ///< F(r^2) = (dW/dr)/r
     double h = 0;
     double avAlpha = 0, avBeta = 0;
     Vec3 gravity;
@@ -45,11 +47,13 @@ struct InteractionInput {
 };
 
 template <int D, bool AV, bool Ghost, bool Repulsive>
-void interact(ParticleFields& f, const NeighbourList& nl, const PairList& pairs,
-              const InteractionInput& in) {
+void interact(ParticleFields& f, const NeighbourList& nl, const InteractionInput& in) {
     const long nSoil = static_cast<long>(f.nSoil);
     const long wallEnd = static_cast<long>(f.nSoil + f.nWall);
     const auto& off = nl.offsets();
+    const auto& cand = nl.candidates();
+    const KernelTable& kernelF = *in.kernel;
+    const double rc2 = kernelF.rc2;
     const auto& P = *in.P;
     const auto& cMat = *in.soundSpeed;
     const double h = in.h;
@@ -61,19 +65,20 @@ void interact(ParticleFields& f, const NeighbourList& nl, const PairList& pairs,
         const double ci = cMat[f.material[i]];
         double ax = 0, ay = 0, az = 0, drho = 0;
         double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
-        const std::size_t b = off[i], e = b + pairs.nActive[i];
-        for (std::size_t k = b; k < e; ++k) {
-            const int j = pairs.j[k];
-            const double F = pairs.F[k];
+        for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
+            const int j = cand[k];
             const double rx = xi.x - f.x[j].x, ry = xi.y - f.x[j].y;
             const double rz = D == 3 ? xi.z - f.x[j].z : 0.0;
+            const double r2 = rx * rx + ry * ry + rz * rz;
+            if (r2 >= rc2) continue; // a Verlet candidate outside the support this step
+            const double F = kernelF(r2);
             Vec3 vj;
             double rhoj, cj;
             SymmTensor Pj;
             if ((Ghost || Repulsive) && j >= nSoil && j < wallEnd) {
                 const WallPairParams& w = (*in.walls)[f.material[j]];
                 if (Repulsive && w.kind == BoundaryKind::repulsive) {
-                    const double rm = std::sqrt(rx * rx + ry * ry + rz * rz);
+                    const double rm = std::sqrt(r2);
                     const Vec3 a = Repulsive::force({rx, ry, rz}, rm, w.D, w.r0, w.p1, w.p2);
                     ax += a.x; ay += a.y; az += a.z;
                     continue;
@@ -97,7 +102,7 @@ void interact(ParticleFields& f, const NeighbourList& nl, const PairList& pairs,
             if constexpr (AV) {
                 const double vr = vx * rx + vy * ry + (D == 3 ? vz * rz : 0.0);
                 if (vr < 0.0)
-                    pi = ArtificialViscosity::pi(vr, rx * rx + ry * ry + rz * rz, h, 0.5 * (ci + cj),
+                    pi = ArtificialViscosity::pi(vr, r2, h, 0.5 * (ci + cj),
                                                  0.5 * (rhoi + rhoj), in.avAlpha, in.avBeta);
             }
             const double Sxx = Pi.xx + Pj.xx - pi, Sxy = Pi.xy + Pj.xy, Syy = Pi.yy + Pj.yy - pi;

@@ -240,10 +240,6 @@ void SphCloud::computeRates() {
         }
         refreshImages();
     }
-    {
-        Stopwatch sw(times_.pairs);
-        kernel_->evaluatePairs(nl_, f_.x, pairs_);
-    }
     Stopwatch sw(times_.interactions);
     const long n = static_cast<long>(f_.size());
     P_.resize(n);
@@ -257,6 +253,7 @@ void SphCloud::computeRates() {
 
 void SphCloud::dispatchInteractions() {
     InteractionInput in;
+    in.kernel = &kernel_->table();
     in.h = h_;
     in.avAlpha = viscosity_->alpha();
     in.avBeta = viscosity_->beta();
@@ -272,7 +269,7 @@ void SphCloud::dispatchInteractions() {
     const int key = (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
     switch (key) {
 #define SGF_CASE(D, A, G, R) \
-    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, nl_, pairs_, in); break;
+    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, nl_, in); break;
         SGF_CASE(2, 0, 0, 0) SGF_CASE(2, 0, 0, 1) SGF_CASE(2, 0, 1, 0) SGF_CASE(2, 0, 1, 1)
         SGF_CASE(2, 1, 0, 0) SGF_CASE(2, 1, 0, 1) SGF_CASE(2, 1, 1, 0) SGF_CASE(2, 1, 1, 1)
         SGF_CASE(3, 0, 0, 0) SGF_CASE(3, 0, 0, 1) SGF_CASE(3, 0, 1, 0) SGF_CASE(3, 0, 1, 1)
@@ -319,20 +316,22 @@ void SphCloud::drift(double dt) {
 }
 
 void SphCloud::saveState() {
+    Stopwatch sw(times_.integration);
     const std::size_t n = f_.nSoil;
     v0_.assign(f_.v.begin(), f_.v.begin() + n);
     rho0_.assign(f_.rho.begin(), f_.rho.begin() + n);
     sigma0_.assign(f_.sigma.begin(), f_.sigma.begin() + n);
-    scalar0_ = f_.scalarState;
-    tensor0_ = f_.tensorState;
+    for (const auto& kv : f_.scalarState) scalar0_[kv.first].assign(kv.second.begin(), kv.second.end());
+    for (const auto& kv : f_.tensorState) tensor0_[kv.first].assign(kv.second.begin(), kv.second.end());
 }
 
 void SphCloud::restoreState() {
+    Stopwatch sw(times_.integration);
     std::copy(v0_.begin(), v0_.end(), f_.v.begin());
     std::copy(rho0_.begin(), rho0_.end(), f_.rho.begin());
     std::copy(sigma0_.begin(), sigma0_.end(), f_.sigma.begin());
-    f_.scalarState = scalar0_;
-    f_.tensorState = tensor0_;
+    for (const auto& kv : scalar0_) std::copy(kv.second.begin(), kv.second.end(), f_.scalarState[kv.first].begin());
+    for (const auto& kv : tensor0_) std::copy(kv.second.begin(), kv.second.end(), f_.tensorState[kv.first].begin());
 }
 
 void SphCloud::evolve(double dt) { integrator_->step(*this, dt); }
@@ -351,11 +350,7 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
     return std::min(dtC, dtF);
 }
 
-std::size_t SphCloud::nPairs() const {
-    std::size_t s = 0;
-    for (int a : pairs_.nActive) s += a;
-    return s;
-}
+std::size_t SphCloud::nPairs() const { return nl_.candidates().size(); }
 
 double SphCloud::elasticEnergy() const {
     double e = 0;

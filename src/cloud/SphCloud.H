@@ -45,7 +45,7 @@ struct CloudGeometry {
 
 /// Wall-clock seconds spent per phase.
 struct PhaseTimes {
-    double neighbour = 0, pairs = 0, interactions = 0, constitutive = 0, integration = 0;
+    double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
 };
 
 class SphCloud : public IntegrableSystem {
@@ -89,7 +89,7 @@ public:
     double h() const { return h_; }
     const PhaseTimes& times() const { return times_; }
     long nNeighbourBuilds() const { return nl_.nBuilds(); }
-    std::size_t nPairs() const;
+    std::size_t nPairs() const; ///< Verlet candidates (pairs within cutoff + skin)
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }
@@ -125,7 +125,6 @@ private:
     std::vector<double> wallDistance_;
     std::vector<int> imageCount_;
     NeighbourList nl_;
-    PairList pairs_;
     std::vector<SymmTensor> P_;
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;

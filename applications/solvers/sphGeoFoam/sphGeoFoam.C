@@ -139,11 +139,10 @@ int run(int argc, char** argv) {
     std::printf("\nSteps %ld, particles %zu, wall clock %.2f s, %.3g M particle-steps/s (%.3g M per thread)\n",
                 steps, f.nSoil, clock, f.nSoil * double(steps) / total * 1e-6,
                 f.nSoil * double(steps) / total * 1e-6 / omp_get_max_threads());
-    std::printf("Time per phase: neighbour search %.2f s (%ld builds), kernel pairs %.2f s, interactions %.2f s, "
+    std::printf("Time per phase: neighbour search %.2f s (%ld builds), interactions %.2f s, "
                 "constitutive %.2f s, integration %.2f s, other (output, function objects) %.2f s\n",
-                pt.neighbour, cloud.nNeighbourBuilds(), pt.pairs, pt.interactions, pt.constitutive,
-                pt.integration,
-                clock - pt.neighbour - pt.pairs - pt.interactions - pt.constitutive - pt.integration);
+                pt.neighbour, cloud.nNeighbourBuilds(), pt.interactions, pt.constitutive, pt.integration,
+                clock - pt.neighbour - pt.interactions - pt.constitutive - pt.integration);
     std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), clock);
     return 0;
 }
