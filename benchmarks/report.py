@@ -35,3 +35,6 @@ if anchor:
     print('SPHinXsys `test_2d_column_collapse` (0.2 m x 0.1 m, dx 2 mm, 5 000 particles, 0.8 s) takes 210 s on this')
     print('machine class (issue #2). sphGeoFoam: **%.1f s** wall on 2 threads (target <= 70 s).' % w)
 print('\nReproduce: `./Allwmake && source etc/bashrc && benchmarks/run` (`-quick` skips the 1e6 point and the anchor run).')
+print('\nNotes: the machine is a shared 2-vCPU VM; short runs (a few seconds) vary by +-30 % from run to run,')
+print('so the longer runs (the anchor scene, 87 k steps) are the reliable figures. "other" in the scaling')
+print('runs is reading the start folder and writing the end state, paid once per run.')

@@ -64,14 +64,4 @@ int run(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const InputError& e) {
-        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n" << std::endl;
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n" << std::endl;
-        return 1;
-    }
-}
+int main(int argc, char** argv) { return sgf::guardedMain(run, argc, argv); }

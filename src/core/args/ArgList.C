@@ -68,6 +68,19 @@ void ArgList::printBanner() const {
               << "\nThreads     : " << omp_get_max_threads() << " (OMP_NUM_THREADS)\n\n";
 }
 
+int guardedMain(int (*body)(int, char**), int argc, char** argv, const std::string& inputErrorNote) {
+    try {
+        return body(argc, argv);
+    } catch (const InputError& e) {
+        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n"
+                  << (inputErrorNote.empty() ? "" : "\n" + inputErrorNote + "\n") << std::endl;
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n" << std::endl;
+        return 1;
+    }
+}
+
 bool timeSelected(const std::string& range, double t) {
     std::stringstream ss(range);
     std::string item;

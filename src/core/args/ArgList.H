@@ -37,6 +37,10 @@ private:
     std::filesystem::path case_ = ".";
 };
 
+/// Run an application's body, turning errors into OpenFOAM-style fatal messages on stderr and
+/// exit code 1 (InputError: "FOAM FATAL IO ERROR" plus `inputErrorNote`, e.g. "Nothing was written.").
+int guardedMain(int (*body)(int, char**), int argc, char** argv, const std::string& inputErrorNote = "");
+
 /// Parse "-time" ranges: "0.1", "0:0.5", ":0.5", "0.2:", "0.1,0.3". True when t is selected.
 bool timeSelected(const std::string& range, double t);
 

@@ -11,7 +11,7 @@ std::unique_ptr<Kernel> Kernel::New(const Dictionary& d, int dim, double h) {
 
 const KernelTable& Kernel::table() const {
     if (table_.F.empty()) {
-        const int n = 4096;
+        const int n = 8192;
         const double rc = cutoff();
         table_.rc2 = rc * rc;
         table_.invDr2 = n / table_.rc2;

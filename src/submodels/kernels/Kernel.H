@@ -23,7 +23,8 @@ namespace sgf {
 
 /// F(r^2) = (dW/dr)/r tabulated uniformly in r^2 on [0, cutoff^2] with linear interpolation:
 /// the interaction loop gets the kernel gradient without a square root, a division or a call
-/// into the model (relative error < 1e-5 of max|F| with 4096 intervals, tested).
+/// into the model. Error (tested): < 1e-5 of max|F| for q >= 0.3; near q = 0 F is linear in q =
+/// sqrt(r^2), so the first intervals are worse (< 5e-4 at q = 0.05: particles 0.06 dx apart).
 struct KernelTable {
     double rc2 = 0, invDr2 = 0;
     std::vector<double> F;
