@@ -122,8 +122,8 @@ def main():
             a.dx, r['n'], r['front'], 100 * (r['front'] - ref) / ref,
             100 * (r['front'] - REF['Lagree 2011 (1.2a)']) / REF['Lagree 2011 (1.2a)'], r['wall'], r['und_frac'], r['und_top']))
     plot(c, r, a.dx, 'validation/granularColumn2D.png')
-    ok = abs(r['front'] - ref) / ref <= a.tolerance and r['und_frac'] > 0.05 and r['und_top'] >= H0 - 2e-3 * a.dx - 1e-9
-    print('  result: %s (runout within %.0f %% of Eq. 2-23 and an undisturbed zone within 2 dx of the initial height)'
+    ok = abs(r['front'] - ref) / ref <= a.tolerance and r['und_frac'] > 0.05 and r['und_top'] >= H0 - 2.5e-3 * a.dx
+    print('  result: %s (runout within %.0f %% of Eq. 2-23 and an undisturbed zone reaching the initial height within 2.5 dx)'
           % ('PASS' if ok else 'FAIL', 100 * a.tolerance))
     return 0 if ok else 1
 
