@@ -189,8 +189,10 @@ CloudData ParticleSetup::soilCloud() const {
     std::vector<long> mat(soil.material.begin(), soil.material.end()), id(soil.size());
     for (std::size_t i = 0; i < id.size(); ++i) id[i] = static_cast<long>(i);
     c.labelFields = {{"material", mat}, {"origId", id}};
-    c.scalarFields = {{"mass", soil.mass}, {"rho", soil.rho}};
-    c.vectorFields = {{"U", soil.U}};
+    // the start folder carries the fields the solver writes, so probes and ParaView see them from t0
+    const std::size_t n = soil.size();
+    c.scalarFields = {{"mass", soil.mass}, {"rho", soil.rho}, {"epsilonP", std::vector<double>(n, 0.0)}};
+    c.vectorFields = {{"U", soil.U}, {"displacement", std::vector<Vec3>(n)}};
     c.symmTensorFields = {{"sigma", soil.sigma}};
     return c;
 }

@@ -94,8 +94,19 @@ CaseClouds readCaseClouds(const fs::path& caseDir, const std::string& timeName, 
 }
 
 StateWriter::StateWriter(const Time& runTime, const SphCloud& cloud) : cloud_(cloud) {
-    if (runTime.outputFormat() != "foam")
-        h5_ = std::make_unique<Hdf5CloudWriter>(h5Path(runTime.caseDir()), true, runTime.value());
+    if (runTime.outputFormat() != "foam") {
+        const fs::path h5 = h5Path(runTime.caseDir());
+        h5_ = std::make_unique<Hdf5CloudWriter>(h5, true, runTime.value());
+        // the start state goes into the run file too, so ParaView's XDMF view starts at it
+        bool haveStart = false;
+        for (const auto& t : hdf5ListTimes(h5)) haveStart |= t.second == runTime.startTimeName();
+        if (!haveStart) {
+            const CloudData soil = cloud_.soilData(), walls = cloud_.wallsData();
+            std::vector<const CloudData*> clouds{&soil};
+            if (walls.size() > 0) clouds.push_back(&walls);
+            h5_->write(runTime.value(), runTime.startTimeName(), clouds);
+        }
+    }
     writeCaseFoam(runTime.caseDir());
     writeFoamSystemStubs(runTime.caseDir());
 }
@@ -130,6 +141,7 @@ fs::path StateWriter::write(const Time& runTime) {
         for (const CloudData* c : clouds) writeFoamCloud(tx.dir(), *c, fmt, name);
     }
     if (h5_) h5_->write(runTime.value(), name, clouds);
+    fs::create_directories(tx.dir() / "uniform" / "lagrangian" / soil.name);
     writeFile(tx.dir() / "uniform" / "lagrangian" / soil.name / "cloudProperties",
               cloudGeometryText(cloud_.geometry()));
     std::ostringstream t;
