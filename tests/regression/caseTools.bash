@@ -3,7 +3,8 @@
 [ -n "${SGF_BUILD_DIR:-}" ] || { echo "SGF_BUILD_DIR not set (run through ctest)"; exit 77; }
 export PATH="$SGF_BUILD_DIR:$PATH"
 export SGF_PROJECT_DIR="$SGF_SOURCE_DIR"
-export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+# tests check answers, not speed: one thread each, so ctest -j2 does not oversubscribe the cores
+export OMP_NUM_THREADS=${SGF_TEST_THREADS:-1}
 for app in setParticles sphGeoFoam; do
     command -v $app >/dev/null || { echo "SKIP: $app is not built"; exit 77; }
 done
