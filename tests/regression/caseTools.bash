@@ -19,3 +19,10 @@ setEntry() {  # setEntry FILE KEY VALUE  (top-level "key value;" line)
     sed -i "s|^$2 .*|$2 $3;|" "$1"
     grep -q "^$2 $3;" "$1" || { echo "setEntry: no '$2' in $1"; exit 1; }
 }
+prepareColumn() {  # prepareColumn CASE ENDTIME WRITEINTERVAL: coarse granularColumn2D, binary, setParticles run
+    echo "dx 5;" > "$1/system/resolution"
+    setEntry "$1/system/controlDict" endTime "$2"
+    setEntry "$1/system/controlDict" writeInterval "$3"
+    setEntry "$1/system/controlDict" writeFormat binary
+    (cd "$1" && setParticles > log.setParticles 2>&1) || { echo "setParticles failed"; cat "$1/log.setParticles"; exit 1; }
+}

@@ -5,13 +5,7 @@ set -u
 . "$(dirname "$0")/caseTools.bash"
 a=$(scratchCase granularColumn2D); b=$(scratchCase granularColumn2D)
 trap 'rm -rf "$a" "$b"' EXIT
-for c in "$a" "$b"; do
-    echo "dx 5;" > "$c/system/resolution"
-    setEntry "$c/system/controlDict" endTime 0.02
-    setEntry "$c/system/controlDict" writeInterval 0.01
-    setEntry "$c/system/controlDict" writeFormat binary
-    (cd "$c" && setParticles > log.setParticles 2>&1) || exit 1
-done
+for c in "$a" "$b"; do prepareColumn "$c" 0.02 0.01; done
 sed -i 's/^writeFormat .*/&\noutputFormat hdf5;/' "$b/system/controlDict"
 (cd "$a" && sphGeoFoam > log.1 2>&1) || { tail "$a/log.1"; exit 1; }
 setEntry "$b/system/controlDict" endTime 0.01
