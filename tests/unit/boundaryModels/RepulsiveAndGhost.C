@@ -1,0 +1,65 @@
+// Boundary models against their formulas and in a cloud: the repulsive wall (Monaghan 1994)
+// stops a particle thrown at it; Zhu's ghost velocity and the free-slip stress mirror.
+#include "cloud/SphCloud.H"
+#include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
+#include "submodels/boundaryModels/repulsive/Repulsive.H"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace sgf;
+
+TEST(RepulsiveBoundary, LennardJonesForm) {
+    const double D = 10, r0 = 0.01;
+    const Vec3 r{0.005, 0, 0};
+    const Vec3 a = Repulsive::force(r, 0.005, D, r0, 12, 4);
+    EXPECT_NEAR(a.x, D * (std::pow(2.0, 12) - std::pow(2.0, 4)) / 0.005, 1e-9 * std::abs(a.x)); // r/r^2 = 1/r
+    EXPECT_GT(a.x, 0); // pushes the soil particle away from the wall
+    EXPECT_EQ(Repulsive::force({0.011, 0, 0}, 0.011, D, r0, 12, 4).x, 0.0); // nothing beyond r0
+}
+
+TEST(RepulsiveBoundary, StopsAParticleThrownAtTheWall) {
+    const double dx = 0.01;
+    CloudGeometry g;
+    g.dim = 2; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"floor"};
+    CloudData soil;
+    soil.name = "soil";
+    soil.positions = {{0, 0.5 * dx, 0}};
+    soil.scalarFields = {{"mass", {0.1}}, {"rho", {1000}}};
+    soil.labelFields = {{"material", {0}}, {"origId", {0}}};
+    soil.vectorFields = {{"U", {{0, -1.0, 0}}}};
+    CloudData walls;
+    walls.name = "walls";
+    for (int k = -5; k <= 5; ++k) walls.positions.push_back({k * dx, -0.5 * dx, 0});
+    const std::size_t nw = walls.positions.size();
+    walls.labelFields = {{"wallId", std::vector<long>(nw, 0)}};
+    walls.scalarFields = {{"mass", std::vector<double>(nw, 0.1)}, {"wallDistance", std::vector<double>(nw, 0.5 * dx)}};
+    walls.vectorFields = {{"wallNormal", std::vector<Vec3>(nw, {0, 1, 0})}};
+    const auto props = Dictionary::fromString(R"(
+        kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }
+        materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        boundaries { floor { type repulsive; D 1.0; r0 0.01; } })");
+    SphCloud cloud("soil", props, g, soil, &walls);
+    double yMin = 1;
+    for (int s = 0; s < 4000; ++s) {
+        cloud.evolve(2e-6);
+        yMin = std::min(yMin, cloud.fields().x[0].y);
+    }
+    EXPECT_GT(yMin, -0.5 * dx + 1e-4) << "penetrated the wall line";
+    EXPECT_GT(cloud.fields().v[0].y, 0.5) << "should bounce back (no dissipation)";
+}
+
+TEST(GhostParticles, ZhuVelocityAndMirroredStress) {
+    const Vec3 n{0, 1, 0}, vA{2, -1, 0}, vW{0, 0, 0};
+    // dA = dB: beta = 2 capped at 1.5 -> vB = -0.5 vA (no-slip)
+    const Vec3 noSlip = GhostParticles::ghostVelocity(vA, vW, n, 0.01, 0.01, 1.5, true, 1e-3);
+    EXPECT_NEAR(noSlip.x, -1.0, 1e-15);
+    EXPECT_NEAR(noSlip.y, 0.5, 1e-15);
+    const Vec3 freeSlip = GhostParticles::ghostVelocity(vA, vW, n, 0.01, 0.01, 1.5, false, 1e-3);
+    EXPECT_NEAR(freeSlip.x, 2.0, 1e-15); // tangential kept
+    EXPECT_NEAR(freeSlip.y, 0.5, 1e-15);
+    // the mirror flips the normal-tangential shear and keeps the normal stresses
+    const SymmTensor s(-10, 3, 1, -20, 2, -15), m = mirror(s, n);
+    EXPECT_DOUBLE_EQ(m.xx, -10); EXPECT_DOUBLE_EQ(m.yy, -20); EXPECT_DOUBLE_EQ(m.zz, -15);
+    EXPECT_DOUBLE_EQ(m.xy, -3); EXPECT_DOUBLE_EQ(m.yz, -2); EXPECT_DOUBLE_EQ(m.xz, 1);
+}
