@@ -62,7 +62,7 @@ def plot(c, res, dx_mm, png):
     eps = c['epsilonP']
     fig, ax = plt.subplots(figsize=(9, 3.6))
     sc = ax.scatter(x[:, 0], x[:, 1], c=np.clip(eps, 0, 0.5), s=4, cmap='viridis')
-    ax.scatter(x[eps < EPS_UNDISTURBED, 0], x[eps < EPS_UNDISTURBED, 1], s=4, c='navy', label='undisturbed (epsilonP = 0)')
+    ax.scatter(x[eps < EPS_UNDISTURBED, 0], x[eps < EPS_UNDISTURBED, 1], s=4, c='navy', label='undisturbed (epsilonP < %g)' % EPS_UNDISTURBED)
     ax.plot([0, L0, L0], [H0, H0, 0], 'k--', lw=1, label='initial column')
     for (name, d), col in zip(REF.items(), ['r', 'm']):
         ax.axvline(d, color=col, ls=':', label='runout %s: %.3f m' % (name, d))
