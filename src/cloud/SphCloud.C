@@ -350,7 +350,6 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
     return std::min(dtC, dtF);
 }
 
-std::size_t SphCloud::nPairs() const { return nl_.candidates().size(); }
 
 double SphCloud::elasticEnergy() const {
     double e = 0;

@@ -89,7 +89,6 @@ public:
     double h() const { return h_; }
     const PhaseTimes& times() const { return times_; }
     long nNeighbourBuilds() const { return nl_.nBuilds(); }
-    std::size_t nPairs() const; ///< Verlet candidates (pairs within cutoff + skin)
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }
