@@ -129,6 +129,10 @@ int run(int argc, char** argv) {
             std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
                       << e.what() << std::endl;
         }
+        if (runTime.stopWithWrite() && !runTime.writeTime()) { // stopAt writeNow read after this step
+            const auto dir = writer.write(runTime);
+            std::cout << "    Writing " << dir.filename().string() << " (stopAt writeNow)" << std::endl;
+        }
         if (Time::signalled() && !runTime.running())
             std::cout << "Signal received: wrote time " << runTime.timeName() << " and stopping" << std::endl;
     }
