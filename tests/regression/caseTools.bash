@@ -26,3 +26,9 @@ prepareColumn() {  # prepareColumn CASE ENDTIME WRITEINTERVAL: coarse granularCo
     setEntry "$1/system/controlDict" writeFormat binary
     (cd "$1" && setParticles > log.setParticles 2>&1) || { echo "setParticles failed"; cat "$1/log.setParticles"; exit 1; }
 }
+columnCase() {  # columnCase DX: cd into a scratch granularColumn2D (removed on exit) at spacing DX mm
+    c=$(scratchCase granularColumn2D)
+    trap 'rm -rf "$c"' EXIT
+    cd "$c" || exit 1
+    echo "dx $1;" > system/resolution
+}

@@ -2,10 +2,7 @@
 # runTimeModifiable: editing controlDict during the run takes effect (a new endTime ends it early).
 set -u
 . "$(dirname "$0")/caseTools.bash"
-c=$(scratchCase granularColumn2D)
-trap 'rm -rf "$c"' EXIT
-cd "$c"
-echo "dx 5;" > system/resolution
+columnCase 5
 setEntry system/controlDict endTime 100
 setEntry system/controlDict writeInterval 50
 setParticles > log.setParticles 2>&1 || exit 1

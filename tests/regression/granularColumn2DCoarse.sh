@@ -4,10 +4,7 @@
 # initial height).
 set -u
 . "$(dirname "$0")/caseTools.bash"
-c=$(scratchCase granularColumn2D)
-trap 'rm -rf "$c"' EXIT
-cd "$c"
-echo "dx 5;" > system/resolution
+columnCase 5
 setEntry system/controlDict endTime 0.7
 setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
 sphGeoFoam > log.sphGeoFoam 2>&1 || { tail -30 log.sphGeoFoam; exit 1; }

@@ -96,6 +96,16 @@ int run(int argc, char** argv) {
     while (runTime.running()) {
         for (const auto& w : cloud.removeWalls(runTime.value()))
             std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;
+        // controlDict edits (runTimeModifiable) act on this step: a new endTime clips it and
+        // stopAt writeNow makes it a write time
+        try {
+            if (runTime.readIfModified())
+                std::cout << "Re-read " << runTime.controlDictPath().string() << ": endTime "
+                          << runTime.endTime() << std::endl;
+        } catch (const InputError& e) {
+            std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
+                      << e.what() << std::endl;
+        }
         const double stable = cloud.stableDeltaT(runTime.maxCo(), limiter);
         const double dt = runTime.chooseDeltaT(stable);
         if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
@@ -120,18 +130,6 @@ int run(int argc, char** argv) {
                         runTime.timeName().c_str(), dt, limiter.c_str(), f.nSoil, rate * 1e-6,
                         hms(clock * (1 - frac) / std::max(frac, 1e-9)).c_str());
             std::fflush(stdout);
-        }
-        try {
-            if (runTime.readIfModified())
-                std::cout << "Re-read " << runTime.controlDictPath().string() << ": endTime "
-                          << runTime.endTime() << std::endl;
-        } catch (const InputError& e) {
-            std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
-                      << e.what() << std::endl;
-        }
-        if (runTime.stopWithWrite() && !runTime.writeTime()) { // stopAt writeNow read after this step
-            const auto dir = writer.write(runTime);
-            std::cout << "    Writing " << dir.filename().string() << " (stopAt writeNow)" << std::endl;
         }
         if (Time::signalled() && !runTime.running())
             std::cout << "Signal received: wrote time " << runTime.timeName() << " and stopping" << std::endl;

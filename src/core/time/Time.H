@@ -62,8 +62,6 @@ public:
     /// Signals, stopAt writeNow/noWriteNow edits: ask to stop (writing or not).
     void requestStop(bool write);
     bool stopRequested() const { return stopNow_; }
-    /// A stop was requested that should write the current state (signal, stopAt writeNow).
-    bool stopWithWrite() const { return stopNow_ && stopWrite_; }
 
     /// Re-read controlDict if it changed on disk (runTimeModifiable); returns true if re-read.
     bool readIfModified();
