@@ -20,6 +20,7 @@ Usage
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <omp.h>
 
 using namespace sgf;
@@ -65,7 +66,22 @@ int run(int argc, char** argv) {
               << runTime.endTime() << "\n";
     const Dictionary props = Dictionary::fromFile(caseDir / "constant" / "cloudProperties");
     CaseClouds clouds = readCaseClouds(caseDir, runTime.startTimeName());
-    SphCloud cloud("soil", props, clouds.geometry, clouds.soil, clouds.hasWalls ? &clouds.walls : nullptr);
+    // errors about the particle data itself (not a dictionary line) name the folder they came from
+    auto makeCloud = [&]() {
+        try {
+            return std::make_unique<SphCloud>("soil", props, clouds.geometry, clouds.soil,
+                                              clouds.hasWalls ? &clouds.walls : nullptr);
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            const bool aboutParticles = m.rfind("cloud field", 0) == 0 || m.rfind("particle ", 0) == 0 ||
+                                        m.rfind("wall particle", 0) == 0;
+            if (!aboutParticles) throw; // dictionary errors already name file and line
+            throw InputError((caseDir / runTime.startTimeName() / "lagrangian").string() + ": " + m +
+                             " (written by setParticles; rerun it, or check the folder)");
+        }
+    };
+    const std::unique_ptr<SphCloud> cloudPtr = makeCloud();
+    SphCloud& cloud = *cloudPtr;
     const RestartInfo restart = readRestartInfo(caseDir / runTime.startTimeName());
     if (restart.found) {
         runTime.setRestart(restart.value, restart.index, restart.deltaT);
