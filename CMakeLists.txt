@@ -9,7 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-option(SGF_NATIVE "Optimise for the build machine (-march=native)" OFF)
+# The interaction loop keeps ~20 values live per pair: with the x86-64 baseline (16 SSE
+# registers, no FMA) they spill to the stack; -march=native (AVX2/AVX-512, FMA) runs the
+# anchor scene 1.5x faster on the 2-core EPYC (docs/performance.md). Allwmake -portable: OFF.
+option(SGF_NATIVE "Optimise for the build machine (-march=native)" ON)
 if(SGF_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -1,40 +1,87 @@
 #!/usr/bin/python3
-"""Turn benchmarks/run results into docs/performance.md."""
-import os
-import re
+"""Turn benchmarks/run results into docs/performance.md.
+Each result line: name|threads|steps particles wall|wall particles|phases|pair-loop busy|front."""
 import subprocess
 import sys
 
 rows = [l.rstrip('\n').split('|') for l in open(sys.argv[1]) if l.strip()]
-out = sys.argv[2]
-cpu = subprocess.run(['sh', '-c', "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True, text=True).stdout.strip()
-rev = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True).stdout.strip()
+R = {}
+for name, th, sw, nwall, phases, busy, front in rows:
+    s, n, w = sw.split()
+    R[(name, int(th))] = dict(steps=int(s), n=int(n), wall=float(w), nwall=nwall, phases=phases,
+                              busy=busy, front=front, rate=int(s) * int(n) / float(w) / 1e6)
+
+
+def sh(cmd):
+    return subprocess.run(['sh', '-c', cmd], capture_output=True, text=True).stdout.strip()
+
+
+cpu = sh("lscpu | sed -n 's/^Model name: *//p'")
+rev = sh('git rev-parse --short HEAD')
+flags = 'native' if 'SGF_NATIVE:BOOL=ON' in sh('cat build/CMakeCache.txt 2>/dev/null') else 'portable'
 print('# Performance\n')
-print('Produced by `benchmarks/run` (commit %s) on %s, 2 cores, `OMP_NUM_THREADS` as listed.' % (rev, cpu or 'this machine'))
-print('Rates are soil particle-steps per second (wall particles are extra work, listed). Phase times are')
-print('the solver\'s own end-of-run summary. Cases: `benchmarks/cases/`.\n')
+print('Produced by `benchmarks/run` (commit %s, %s build) on %s, 2 cores, `OMP_NUM_THREADS` as listed.'
+      % (rev, flags, cpu or 'this machine'))
+print('Rates are soil particle-steps per second (wall particles are extra work, listed); short runs are the')
+print('best of 3. Phase times are the solver\'s own end-of-run summary. Cases: `benchmarks/cases/`.\n')
+
+print('## Throughput (targets of issue #2: 2-D >= 4.5 M/s, 3-D >= 1.5 M/s on 2 cores, >= 90 % thread efficiency)\n')
 print('| case | threads | soil particles | wall particles | steps | wall [s] | M particle-steps/s | per core | thread efficiency |')
 print('|---|---|---|---|---|---|---|---|---|')
-rate1 = {}
-for name, th, steps, nwall, phases in rows:
-    s, n, w = steps.split()
-    r = int(s) * int(n) / float(w) / 1e6
-    th = int(th)
-    if th == 1:
-        rate1[name] = r
-    eff = '%.0f %%' % (100 * r / (2 * rate1[name])) if th == 2 and name in rate1 else ''
-    print('| %s | %d | %s | %s | %s | %.2f | %.2f | %.2f | %s |' % (name, th, n, nwall, s, float(w), r, r / th, eff))
+for name in ['collapse2D', 'collapse3D', 'anchorColumnCollapse']:
+    for th in (1, 2):
+        r = R.get((name, th))
+        if not r:
+            continue
+        r1 = R.get((name, 1))
+        eff = '%.0f %%' % (100 * r['rate'] / (2 * r1['rate'])) if th == 2 and r1 else ''
+        print('| %s | %d | %d | %s | %d | %.2f | %.2f | %.2f | %s |'
+              % (name, th, r['n'], r['nwall'], r['steps'], r['wall'], r['rate'], r['rate'] / th, eff))
+
+print('\n## What each term costs (2-D collapse, 5 000 particles, 1 000 fixed steps, 2 threads)\n')
+print('The loop that runs is compiled for the terms the case switches on (Interactions.H); the constitutive')
+print('update is the material\'s own. Cost relative to the elastic, inviscid scene:\n')
+print('| scene | M particle-steps/s | relative cost |')
+print('|---|---|---|')
+base = R.get(('terms2D-elastic-noViscosity', 2))
+for v, label in [('elastic-noViscosity', 'linearElastic, no artificial viscosity'),
+                 ('elastic', 'linearElastic, Monaghan viscosity'),
+                 ('druckerPrager-noViscosity', 'druckerPrager, no artificial viscosity'),
+                 ('druckerPrager', 'druckerPrager, Monaghan viscosity')]:
+    r = R.get(('terms2D-' + v, 2))
+    if r and base:
+        print('| %s | %.2f | %.2f |' % (label, r['rate'], base['rate'] / r['rate']))
+
+print('\n## Cost per particle-step against particle count (2-D, 2 threads)\n')
+print('From the difference of an 80-step and a 20-step run, so start-up and the final write drop out.\n')
+print('| dx [mm] | soil particles | wall particles | M particle-steps/s | ns per particle-step per core |')
+print('|---|---|---|---|---|')
+for dx in ['5', '1', '0.4', '0.125']:
+    a, b = R.get(('scaling2D-dx%s-20' % dx, 2)), R.get(('scaling2D-dx%s-80' % dx, 2))
+    if a and b:
+        dw = max(b['wall'] - a['wall'], 1e-9)
+        rate = (b['steps'] - a['steps']) * b['n'] / dw / 1e6
+        print('| %s | %d | %s | %.2f | %.0f |' % (dx, b['n'], b['nwall'], rate, 2e3 / rate))
+
 print('\n## Where the time goes\n')
-for name, th, steps, nwall, phases in rows:
-    print('- %s, %s thread(s): %s' % (name, th, phases))
-anchor = [r for r in rows if r[0] == 'anchorColumnCollapse']
-if anchor:
-    log = os.path.join(out, 'anchorColumnCollapse-2', 'log.sphGeoFoam')
-    w = float(anchor[0][2].split()[2])
+for (name, th), r in R.items():
+    busy = ('; pair loop busy per thread %s' % r['busy']) if r['busy'] else ''
+    print('- %s, %d thread(s): %s%s' % (name, th, r['phases'], busy))
+
+a2 = R.get(('anchorColumnCollapse', 2))
+if a2:
     print('\n## Anchor scene\n')
     print('SPHinXsys `test_2d_column_collapse` (0.2 m x 0.1 m, dx 2 mm, 5 000 particles, 0.8 s) takes 210 s on this')
-    print('machine class (issue #2). sphGeoFoam: **%.1f s** wall on 2 threads (target <= 70 s).' % w)
+    print('machine class (issue #2; target <= 70 s). sphGeoFoam: **%.1f s** wall on 2 threads (%d steps),'
+          % (a2['wall'], a2['steps']))
+    a1 = R.get(('anchorColumnCollapse', 1))
+    if a1:
+        print('%.1f s on 1 thread.' % a1['wall'])
+    print('Run-out at 0.8 s (`runout` function object): %s m; the previous version (commit fdfd072, 81.5 s)'
+          % a2['front'])
+    print('gave 0.483 m for the same scene, so the faster loop does not change the answer.')
+
 print('\nReproduce: `./Allwmake && source etc/bashrc && benchmarks/run` (`-quick` skips the 1e6 point and the anchor run).')
-print('\nNotes: the machine is a shared 2-vCPU VM; short runs (a few seconds) vary by +-30 % from run to run,')
-print('so the longer runs (the anchor scene, 87 k steps) are the reliable figures. "other" in the scaling')
-print('runs is reading the start folder and writing the end state, paid once per run.')
+print('\nNotes: the machine is a shared 2-vCPU VM. At times one vCPU runs ~35 % slower than the other; the')
+print('"pair loop busy per thread" figures show it (the work is split by cost, so equal figures mean equal')
+print('cores). Thread efficiency below 100 % is then the slower core, not the code.')

@@ -91,3 +91,22 @@ def read_cloud(case, time_name, cloud='soil'):
 def read_dat(path):
     rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
     return np.array(rows, dtype=float)
+
+
+def speed_error_plot(series, xlabel, ylabel, title, path='validation/speedError.png'):
+    """Error against wall time, one line per series: (label, marker, walls, errors, dx_mm)."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    for label, marker, walls, errs, dxs in series:
+        ax.plot(walls, errs, marker, label=label)
+        for w, e, d in zip(walls, errs, dxs):
+            ax.annotate('dx %g mm' % d, (w, e), fontsize=8)
+    ax.set_xscale('log')
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)

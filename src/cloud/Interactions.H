@@ -11,7 +11,13 @@ Description
         strain rate = sym(L), spin = skew(L)
     For a (soil i, ghost j) pair the ghost carries i's stress and density and
     Zhu's velocity (GhostParticles.H); a repulsive wall particle only pushes.
+
+    Each centre is done in two passes: the Verlet candidates are first reduced
+    to the pairs inside the support (a branch-free compaction: no mispredicted
+    branch per rejected candidate), then the pairs are summed. Neighbour data
+    come from one packed record per particle (PackedState.H).
 \*---------------------------------------------------------------------------*/
+#include "cloud/PackedState.H"
 #include "particles/NeighbourList.H"
 #include "particles/ParticleFields.H"
 #include "submodels/artificialViscosity/ArtificialViscosity.H"
@@ -19,6 +25,7 @@ Description
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
 #include "submodels/kernels/Kernel.H"
 
+#include <omp.h>
 #include <vector>
 
 namespace sgf {
@@ -38,96 +45,147 @@ struct InteractionInput {
     double h = 0;
     double avAlpha = 0, avBeta = 0;
     Vec3 gravity;
-    const std::vector<double>* soundSpeed = nullptr;   ///< per material
-    const std::vector<SymmTensor>* P = nullptr;        ///< sigma/rho^2 per particle
     const std::vector<WallPairParams>* walls = nullptr;///< per wall id
     const std::vector<Vec3>* wallNormal = nullptr;     ///< per wall particle (index - nSoil)
     const std::vector<double>* wallDistance = nullptr; ///< per wall particle
     double dMin = 0;                                   ///< floor of dA (0.5 particle spacing)
+    std::vector<double>* threadBusy = nullptr;         ///< seconds each thread spent in the loop
 };
 
-template <int D, bool AV, bool Ghost, bool Repulsive>
-void interact(ParticleFields& f, const NeighbourList& nl, const InteractionInput& in) {
-    const long nSoil = static_cast<long>(f.nSoil);
-    const long wallEnd = static_cast<long>(f.nSoil + f.nWall);
+/// Contiguous ranges of centres, one per thread, with about equal work: one unit per
+/// candidate, two per wall candidate (a ghost's velocity and stress are made on the fly),
+/// one per centre. Balanced, and each thread keeps to its own particles in every loop.
+inline std::vector<long> balancedRanges(const NeighbourList& nl, long wallBegin, long wallEnd,
+                                        int nThreads) {
     const auto& off = nl.offsets();
     const auto& cand = nl.candidates();
+    const long n = static_cast<long>(nl.nCentres());
+    std::vector<double> cost(n + 1, 0.0); // prefix sums
+    for (long i = 0; i < n; ++i) {
+        double c = 1.0;
+        for (std::size_t k = off[i]; k < off[i + 1]; ++k)
+            c += (cand[k] >= wallBegin && cand[k] < wallEnd) ? 2.0 : 1.0;
+        cost[i + 1] = cost[i] + c;
+    }
+    std::vector<long> r(nThreads + 1, n);
+    r[0] = 0;
+    long i = 0;
+    for (int t = 1; t < nThreads; ++t) {
+        const double target = cost[n] * t / nThreads;
+        while (i < n && cost[i] < target) ++i;
+        r[t] = i;
+    }
+    return r;
+}
+
+template <int D, bool AV, bool Ghost, bool Repulsive>
+void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const NeighbourList& nl,
+              const std::vector<long>& ranges, const InteractionInput& in) {
+    const int nSoilI = static_cast<int>(f.nSoil);
+    const int wallEnd = static_cast<int>(f.nSoil + f.nWall);
+    const auto& off = nl.offsets();
+    const int* cand = nl.candidates().data();
     const KernelTable& kernelF = *in.kernel;
     const double rc2 = kernelF.rc2;
-    const auto& P = *in.P;
-    const auto& cMat = *in.soundSpeed;
     const double h = in.h;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nSoil; ++i) {
-        const Vec3 xi = f.x[i], vi = f.v[i];
-        const double rhoi = f.rho[i];
-        const SymmTensor Pi = P[i];
-        const double ci = cMat[f.material[i]];
-        double ax = 0, ay = 0, az = 0, drho = 0;
-        double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
-        for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-            const int j = cand[k];
-            const double rx = xi.x - f.x[j].x, ry = xi.y - f.x[j].y;
-            const double rz = D == 3 ? xi.z - f.x[j].z : 0.0;
-            const double r2 = rx * rx + ry * ry + rz * rz;
-            if (r2 >= rc2) continue; // a Verlet candidate outside the support this step
-            const double F = kernelF(r2);
-            Vec3 vj;
-            double rhoj, cj;
-            SymmTensor Pj;
-            if ((Ghost || Repulsive) && j >= nSoil && j < wallEnd) {
-                const WallPairParams& w = (*in.walls)[f.material[j]];
-                if (Repulsive && w.kind == BoundaryKind::repulsive) {
-                    const double rm = std::sqrt(r2);
-                    const Vec3 a = Repulsive::force({rx, ry, rz}, rm, w.D, w.r0, w.p1, w.p2);
-                    ax += a.x; ay += a.y; az += a.z;
-                    continue;
+    const PackedParticle<D>* pk = p.data();
+    const int nThreads = static_cast<int>(ranges.size()) - 1;
+#pragma omp parallel num_threads(nThreads)
+    {
+        std::vector<int> active(nl.maxCandidates() + 1);
+        std::vector<double> activeR2(nl.maxCandidates() + 1);
+        const double tStart = omp_get_wtime();
+        // (a team smaller than asked for still covers every range)
+        for (int t = omp_get_thread_num(); t < nThreads; t += omp_get_num_threads())
+        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
+            const PackedParticle<D>& a = pk[i];
+            // pass 1: the candidates inside the support, without a branch per candidate
+            int nA = 0;
+            for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
+                const int j = cand[k];
+                const double rx = a.x - pk[j].x, ry = a.y - pk[j].y;
+                double r2 = rx * rx + ry * ry;
+                if constexpr (D == 3) { const double rz = a.z - pk[j].z; r2 += rz * rz; }
+                active[nA] = j;
+                activeR2[nA] = r2;
+                nA += r2 < rc2;
+            }
+            // pass 2: the pair sums
+            double ax = 0, ay = 0, az = 0, drho = 0;
+            double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
+            for (int q = 0; q < nA; ++q) {
+                const int j = active[q];
+                const double r2 = activeR2[q];
+                const PackedParticle<D>& b = pk[j];
+                const double rx = a.x - b.x, ry = a.y - b.y;
+                double rz = 0.0;
+                if constexpr (D == 3) rz = a.z - b.z;
+                const double F = kernelF(r2);
+                double vjx = b.vx, vjy = b.vy, vjz = 0.0, rhoj = b.rho, cj = b.c, vol = b.vol;
+                if constexpr (D == 3) vjz = b.vz;
+                // P_i + P_j (a ghost's P_j is set below)
+                double Sxx = a.Pxx + b.Pxx, Sxy = a.Pxy + b.Pxy, Syy = a.Pyy + b.Pyy;
+                double Sxz = 0, Syz = 0, Szz = 0;
+                if constexpr (D == 3) { Sxz = a.Pxz + b.Pxz; Syz = a.Pyz + b.Pyz; Szz = a.Pzz + b.Pzz; }
+                if constexpr (Ghost || Repulsive) {
+                    if (j >= nSoilI && j < wallEnd) {
+                        const WallPairParams& w = (*in.walls)[f.material[j]];
+                        if (Repulsive && w.kind == BoundaryKind::repulsive) {
+                            const double rm = std::sqrt(r2);
+                            const Vec3 fr = Repulsive::force({rx, ry, rz}, rm, w.D, w.r0, w.p1, w.p2);
+                            ax += fr.x; ay += fr.y; az += fr.z;
+                            continue;
+                        }
+                        if constexpr (Ghost) {
+                            const Vec3& n = (*in.wallNormal)[j - nSoilI];
+                            const double dB = (*in.wallDistance)[j - nSoilI];
+                            const double dA = rx * n.x + ry * n.y + rz * n.z - dB;
+                            const Vec3 vg = GhostParticles::ghostVelocity(a.vel(), w.velocity, n, dA, dB,
+                                                                          w.betaMax, w.noSlip, in.dMin);
+                            vjx = vg.x; vjy = vg.y; vjz = vg.z;
+                            rhoj = a.rho; cj = a.c; vol = b.m / a.rho;
+                            const SymmTensor Pi = a.P();
+                            const SymmTensor Pj = w.noSlip ? Pi : mirror(Pi, n);
+                            Sxx = Pi.xx + Pj.xx; Sxy = Pi.xy + Pj.xy; Syy = Pi.yy + Pj.yy;
+                            if constexpr (D == 3) { Sxz = Pi.xz + Pj.xz; Syz = Pi.yz + Pj.yz; Szz = Pi.zz + Pj.zz; }
+                        }
+                    }
                 }
-                if constexpr (Ghost) {
-                    const Vec3& n = (*in.wallNormal)[j - nSoil];
-                    const double dB = (*in.wallDistance)[j - nSoil];
-                    const double dA = rx * n.x + ry * n.y + rz * n.z - dB;
-                    vj = GhostParticles::ghostVelocity(vi, w.velocity, n, dA, dB, w.betaMax, w.noSlip, in.dMin);
-                    rhoj = rhoi; cj = ci;
-                    Pj = w.noSlip ? Pi : mirror(Pi, n);
+                const double mj = b.m;
+                const double gx = F * rx, gy = F * ry, gz = F * rz;
+                const double vx = a.vx - vjx, vy = a.vy - vjy;
+                double vz = 0.0;
+                if constexpr (D == 3) vz = a.vz - vjz;
+                drho += mj * (vx * gx + vy * gy + (D == 3 ? vz * gz : 0.0));
+                if constexpr (AV) {
+                    const double vr = vx * rx + vy * ry + (D == 3 ? vz * rz : 0.0);
+                    const double pi = ArtificialViscosity::pi(vr, r2, h, 0.5 * (a.c + cj),
+                                                              0.5 * (a.rho + rhoj), in.avAlpha, in.avBeta);
+                    Sxx -= pi; Syy -= pi; Szz -= pi;
                 }
-            } else {
-                vj = f.v[j]; rhoj = f.rho[j]; cj = cMat[f.material[j]]; Pj = P[j];
+                if constexpr (D == 3) {
+                    ax += mj * (Sxx * gx + Sxy * gy + Sxz * gz);
+                    ay += mj * (Sxy * gx + Syy * gy + Syz * gz);
+                    az += mj * (Sxz * gx + Syz * gy + Szz * gz);
+                } else {
+                    ax += mj * (Sxx * gx + Sxy * gy);
+                    ay += mj * (Sxy * gx + Syy * gy);
+                }
+                // L^{ab} += vol (v_j - v_i)^a g^b = -vol v_ij^a g^b
+                Lxx -= vol * vx * gx; Lxy -= vol * vx * gy;
+                Lyx -= vol * vy * gx; Lyy -= vol * vy * gy;
+                if constexpr (D == 3) {
+                    Lxz -= vol * vx * gz; Lyz -= vol * vy * gz;
+                    Lzx -= vol * vz * gx; Lzy -= vol * vz * gy; Lzz -= vol * vz * gz;
+                }
             }
-            const double mj = f.m[j];
-            const double gx = F * rx, gy = F * ry, gz = D == 3 ? F * rz : 0.0;
-            const double vx = vi.x - vj.x, vy = vi.y - vj.y, vz = D == 3 ? vi.z - vj.z : 0.0;
-            drho += mj * (vx * gx + vy * gy + (D == 3 ? vz * gz : 0.0));
-            double pi = 0.0;
-            if constexpr (AV) {
-                const double vr = vx * rx + vy * ry + (D == 3 ? vz * rz : 0.0);
-                if (vr < 0.0)
-                    pi = ArtificialViscosity::pi(vr, r2, h, 0.5 * (ci + cj),
-                                                 0.5 * (rhoi + rhoj), in.avAlpha, in.avBeta);
-            }
-            const double Sxx = Pi.xx + Pj.xx - pi, Sxy = Pi.xy + Pj.xy, Syy = Pi.yy + Pj.yy - pi;
-            if constexpr (D == 3) {
-                const double Sxz = Pi.xz + Pj.xz, Syz = Pi.yz + Pj.yz, Szz = Pi.zz + Pj.zz - pi;
-                ax += mj * (Sxx * gx + Sxy * gy + Sxz * gz);
-                ay += mj * (Sxy * gx + Syy * gy + Syz * gz);
-                az += mj * (Sxz * gx + Syz * gy + Szz * gz);
-            } else {
-                ax += mj * (Sxx * gx + Sxy * gy);
-                ay += mj * (Sxy * gx + Syy * gy);
-            }
-            const double vol = mj / rhoj;
-            // L^{ab} += vol (v_j - v_i)^a g^b = -vol v_ij^a g^b
-            Lxx -= vol * vx * gx; Lxy -= vol * vx * gy;
-            Lyx -= vol * vy * gx; Lyy -= vol * vy * gy;
-            if constexpr (D == 3) {
-                Lxz -= vol * vx * gz; Lyz -= vol * vy * gz;
-                Lzx -= vol * vz * gx; Lzy -= vol * vz * gy; Lzz -= vol * vz * gz;
-            }
+            f.dvdt[i] = {ax + in.gravity.x, ay + in.gravity.y, D == 3 ? az + in.gravity.z : 0.0};
+            f.drhodt[i] = drho;
+            f.strainRate[i] = {Lxx, 0.5 * (Lxy + Lyx), 0.5 * (Lxz + Lzx), Lyy, 0.5 * (Lyz + Lzy), Lzz};
+            f.spin[i] = {0.5 * (Lyz - Lzy), 0.5 * (Lxz - Lzx), 0.5 * (Lxy - Lyx)};
         }
-        f.dvdt[i] = {ax + in.gravity.x, ay + in.gravity.y, D == 3 ? az + in.gravity.z : 0.0};
-        f.drhodt[i] = drho;
-        f.strainRate[i] = {Lxx, 0.5 * (Lxy + Lyx), 0.5 * (Lxz + Lzx), Lyy, 0.5 * (Lyz + Lzy), Lzz};
-        f.spin[i] = {0.5 * (Lyz - Lzy), 0.5 * (Lxz - Lzx), 0.5 * (Lxy - Lyx)};
+        if (in.threadBusy && omp_get_thread_num() < static_cast<int>(in.threadBusy->size()))
+            (*in.threadBusy)[omp_get_thread_num()] += omp_get_wtime() - tStart;
     }
 }
 

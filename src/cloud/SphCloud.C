@@ -4,6 +4,7 @@
 #include "submodels/boundaryModels/symmetryPlane/SymmetryPlane.H"
 
 #include <algorithm>
+#include <omp.h>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -98,6 +99,16 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
         if (auto* s = soil.findSymmTensor(kv.first)) kv.second = require(s, n, kv.first);
     setupBoundaries(props, walls);
     rebuildMembers();
+    rebuildGuard();
+}
+
+void SphCloud::rebuildGuard() {
+    // ghost walls only: a repulsive wall keeps particles out by its own force
+    std::vector<char> skip(walls_.size(), 0);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        skip[w] = wallRemoved_[w] || wallParams_[w].kind != BoundaryKind::ghost;
+    guard_.build(f_.x, f_.nSoil, wallNormal_, wallDistance_, f_.material,
+                 static_cast<int>(walls_.size()), skip);
 }
 
 void SphCloud::setupMaterials(const Dictionary& props) {
@@ -174,6 +185,32 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
 void SphCloud::rebuildMembers() {
     for (auto& m : materials_) m.members.clear();
     for (std::size_t i = 0; i < f_.nSoil; ++i) materials_[f_.material[i]].members.push_back(static_cast<int>(i));
+    // an even split until the first neighbour build balances it by cost
+    const long n = static_cast<long>(f_.nSoil);
+    const int T = omp_get_max_threads();
+    std::vector<long> r(T + 1);
+    for (int t = 0; t <= T; ++t) r[t] = n * t / T;
+    setRanges(std::move(r));
+}
+
+void SphCloud::setRanges(std::vector<long> r) {
+    ranges_ = std::move(r);
+    const std::size_t T = ranges_.size() - 1;
+    for (auto& m : materials_) {
+        m.threadMembers.assign(T, {});
+        std::size_t t = 0;
+        for (int i : m.members) {
+            while (t + 1 < T && i >= ranges_[t + 1]) ++t;
+            m.threadMembers[t].push_back(i);
+        }
+    }
+}
+
+template <class Body>
+void SphCloud::forSoilRanges(Body&& body) {
+    const int T = static_cast<int>(ranges_.size()) - 1;
+#pragma omp parallel num_threads(T)
+    for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads()) body(t, ranges_[t], ranges_[t + 1]);
 }
 
 std::vector<std::string> SphCloud::removeWalls(double time) {
@@ -196,6 +233,7 @@ std::vector<std::string> SphCloud::removeWalls(double time) {
         wallNormal_ = std::move(n2);
         wallDistance_ = std::move(d2);
         nl_ = NeighbourList(); // force a rebuild
+        rebuildGuard();
     }
     return removed;
 }
@@ -230,25 +268,65 @@ void SphCloud::refreshImages() {
     }
 }
 
-void SphCloud::computeRates() {
+void SphCloud::computeRatesAhead(double dt) {
     ratesValid_ = true;
     {
         Stopwatch sw(times_.neighbour);
         if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
             rebuildImages();
             nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
+            setRanges(balancedRanges(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall),
+                                     omp_get_max_threads()));
         }
         refreshImages();
     }
-    Stopwatch sw(times_.interactions);
-    const long n = static_cast<long>(f_.size());
-    P_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        const double r = f_.rho[i];
-        P_[i] = r > 0 ? (1.0 / (r * r)) * f_.sigma[i] : SymmTensor{};
+    // sigma to the evaluation time through the constitutive model, as the step's own update
+    // does: a linear extrapolation with the last effective rate is cheaper but leaves the
+    // yield surface (a particle just returned to the apex is predicted in tension), and a
+    // 3-D column blew up with it (rectangularColumn, 0.19 s)
+    if (dt > 0) predictStress(dt);
+    {
+        Stopwatch sw(times_.interactions);
+        if (geom_.dim == 3) packState(pack3_, dt);
+        else packState(pack2_, dt);
+        dispatchInteractions();
     }
-    dispatchInteractions();
+    if (dt > 0) unpredictStress();
+}
+
+template <int D>
+void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
+    const long nSoil = static_cast<long>(f_.nSoil), nReal = static_cast<long>(f_.nSoil + f_.nWall);
+    pack.resize(f_.size());
+    forSoilRanges([&](int, long b, long e) {
+    for (long i = b; i < e; ++i) {
+        PackedParticle<D>& p = pack[i];
+        const double rho = f_.rho[i] + dt * f_.drhodt[i];
+        p.setPos(f_.x[i]);
+        p.setVel(f_.v[i] + dt * f_.dvdt[i]);
+        p.m = f_.m[i];
+        p.rho = rho;
+        p.vol = f_.m[i] / rho;
+        p.c = soundSpeed_[f_.material[i]];
+        p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
+    }
+    });
+    for (long i = nSoil; i < nReal; ++i) { // walls: the soil particle supplies the rest
+        PackedParticle<D>& p = pack[i];
+        p = PackedParticle<D>{};
+        p.setPos(f_.x[i]);
+        p.setVel(f_.v[i]);
+        p.m = f_.m[i];
+    }
+    for (std::size_t i = nReal; i < f_.size(); ++i) { // in order: images of images follow their sources
+        const PackedParticle<D>& s = pack[f_.imageSource[i]];
+        const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
+        PackedParticle<D>& p = pack[i];
+        p = s;
+        p.setPos(f_.x[i]);
+        p.setVel(plane.reflectVector(s.vel()));
+        p.setP(plane.reflectTensor(s.P()));
+    }
 }
 
 void SphCloud::dispatchInteractions() {
@@ -258,18 +336,18 @@ void SphCloud::dispatchInteractions() {
     in.avAlpha = viscosity_->alpha();
     in.avBeta = viscosity_->beta();
     in.gravity = gravity_;
-    in.soundSpeed = &soundSpeed_;
-    in.P = &P_;
     in.walls = &wallParams_;
     in.wallNormal = &wallNormal_;
     in.wallDistance = &wallDistance_;
     in.dMin = 0.5 * geom_.spacing;
+    times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges_.size() - 1), 0.0);
+    in.threadBusy = &times_.interactionThreads;
     const bool av = viscosity_->active();
     const bool g = hasGhost_ && f_.nWall > 0, r = hasRepulsive_ && f_.nWall > 0;
     const int key = (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
     switch (key) {
 #define SGF_CASE(D, A, G, R) \
-    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, nl_, in); break;
+    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, pack##D##_, nl_, ranges_, in); break;
         SGF_CASE(2, 0, 0, 0) SGF_CASE(2, 0, 0, 1) SGF_CASE(2, 0, 1, 0) SGF_CASE(2, 0, 1, 1)
         SGF_CASE(2, 1, 0, 0) SGF_CASE(2, 1, 0, 1) SGF_CASE(2, 1, 1, 0) SGF_CASE(2, 1, 1, 1)
         SGF_CASE(3, 0, 0, 0) SGF_CASE(3, 0, 0, 1) SGF_CASE(3, 0, 1, 0) SGF_CASE(3, 0, 1, 1)
@@ -288,25 +366,66 @@ std::string SphCloud::loopVariant() const {
 
 void SphCloud::kick(double dt) {
     Stopwatch sw(times_.integration);
-    const long n = static_cast<long>(f_.nSoil);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        f_.v[i] += dt * f_.dvdt[i];
-        f_.rho[i] += dt * f_.drhodt[i];
-    }
+    forSoilRanges([&](int, long b, long e) {
+        for (long i = b; i < e; ++i) {
+            f_.v[i] += dt * f_.dvdt[i];
+            f_.rho[i] += dt * f_.drhodt[i];
+        }
+    });
 }
 
 void SphCloud::updateStress(double dt) {
     Stopwatch sw(times_.constitutive);
-    for (auto& m : materials_)
-        if (!m.members.empty()) m.model->correctStress(f_, m.members, dt);
+    // each thread updates the particles of its own range (the ones its interaction loop wrote)
+    forSoilRanges([&](int t, long, long) {
+        for (auto& m : materials_)
+            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
+    });
+}
+
+void SphCloud::predictStress(double dt) {
+    Stopwatch sw(times_.constitutive);
+    const std::size_t n = f_.nSoil;
+    sigmaPred0_.resize(n);
+    for (const auto& kv : f_.scalarState) scalarPred0_[kv.first].resize(n);
+    for (const auto& kv : f_.tensorState) tensorPred0_[kv.first].resize(n);
+    forSoilRanges([&](int t, long b, long e) {
+        std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, sigmaPred0_.begin() + b);
+        for (const auto& kv : f_.scalarState)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, scalarPred0_.at(kv.first).begin() + b);
+        for (const auto& kv : f_.tensorState)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, tensorPred0_.at(kv.first).begin() + b);
+        for (auto& m : materials_)
+            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
+    });
+}
+
+void SphCloud::unpredictStress() {
+    Stopwatch sw(times_.constitutive);
+    forSoilRanges([&](int, long b, long e) {
+        std::copy(sigmaPred0_.begin() + b, sigmaPred0_.begin() + e, f_.sigma.begin() + b);
+        for (const auto& kv : scalarPred0_)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.scalarState.at(kv.first).begin() + b);
+        for (const auto& kv : tensorPred0_)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.tensorState.at(kv.first).begin() + b);
+    });
 }
 
 void SphCloud::drift(double dt) {
     Stopwatch sw(times_.integration);
-    const long n = static_cast<long>(f_.nSoil);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) f_.x[i] += dt * f_.v[i];
+    const bool guard = !guard_.planes().empty();
+    long hits = 0;
+    std::vector<long> threadHits(ranges_.size(), 0);
+    forSoilRanges([&](int t, long b, long e) {
+        long h = 0;
+        for (long i = b; i < e; ++i) {
+            f_.x[i] += dt * f_.v[i];
+            if (guard) h += guard_.apply(f_.x[i], f_.v[i]);
+        }
+        threadHits[t] += h;
+    });
+    for (long h : threadHits) hits += h;
+    wallCorrections_ += hits;
     for (std::size_t k = 0; k < f_.nWall; ++k) {
         const std::size_t i = f_.nSoil + k;
         const Vec3& vw = wallParams_[f_.material[i]].velocity;

@@ -26,6 +26,7 @@ Usage (constant/cloudProperties)
 #include "submodels/artificialViscosity/ArtificialViscosity.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
 #include "submodels/constitutiveModels/ConstitutiveModel.H"
+#include "submodels/boundaryModels/ghostParticles/PenetrationGuard.H"
 #include "submodels/integrators/Integrator.H"
 #include "submodels/kernels/Kernel.H"
 
@@ -46,6 +47,7 @@ struct CloudGeometry {
 /// Wall-clock seconds spent per phase.
 struct PhaseTimes {
     double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
+    std::vector<double> interactionThreads; ///< busy seconds of each thread in the pair loop
 };
 
 class SphCloud : public IntegrableSystem {
@@ -62,7 +64,10 @@ public:
     double stableDeltaT(double courant, std::string& limiter) const;
 
     // ---- IntegrableSystem ----
-    void computeRates() override;
+    void computeRates() override { computeRatesAhead(0.0); }
+    /// Rates at v, rho, sigma predicted dt ahead: v and rho in the packed neighbour records,
+    /// sigma by the constitutive model (so the predicted stress is admissible), then restored.
+    void computeRatesAhead(double dt) override;
     void kick(double dt) override;
     void updateStress(double dt) override;
     void drift(double dt) override;
@@ -89,6 +94,8 @@ public:
     double h() const { return h_; }
     const PhaseTimes& times() const { return times_; }
     long nNeighbourBuilds() const { return nl_.nBuilds(); }
+    /// Times a soil particle was put back out of a wall (PenetrationGuard.H).
+    long nWallCorrections() const { return wallCorrections_; }
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }
@@ -100,12 +107,19 @@ private:
         std::string name;
         std::unique_ptr<ConstitutiveModel> model;
         std::vector<int> members;
+        std::vector<std::vector<int>> threadMembers; ///< members split by ranges_
     };
+    /// Run body(begin, end) on each thread's soil range (ranges_), in one parallel region.
+    template <class Body> void forSoilRanges(Body&& body);
+    void setRanges(std::vector<long> r);
+    void predictStress(double dt);
+    void unpredictStress();
     void setupMaterials(const Dictionary& props);
     void setupBoundaries(const Dictionary& props, const CloudData* walls);
     void rebuildMembers();
     void rebuildImages();
     void refreshImages();
+    template <int D> void packState(std::vector<PackedParticle<D>>& pack, double dt);
     void dispatchInteractions();
 
     std::string name_;
@@ -124,7 +138,16 @@ private:
     std::vector<double> wallDistance_;
     std::vector<int> imageCount_;
     NeighbourList nl_;
-    std::vector<SymmTensor> P_;
+    PenetrationGuard guard_;
+    long wallCorrections_ = 0;
+    void rebuildGuard();
+    std::vector<long> ranges_; ///< centres per thread for the interaction loop
+    std::vector<PackedParticle<2>> pack2_;
+    std::vector<PackedParticle<3>> pack3_;
+    // sigma and model state before the leap-frog stress prediction (restored after the rates)
+    std::vector<SymmTensor> sigmaPred0_;
+    std::map<std::string, std::vector<double>> scalarPred0_;
+    std::map<std::string, std::vector<SymmTensor>> tensorPred0_;
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;

@@ -20,6 +20,7 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t nCentres, doub
                           double skin, int dim) {
     nCentres_ = nCentres; cutoff_ = cutoff; skin_ = skin; dim_ = dim;
     if (dim == 2) buildImpl<2>(x); else buildImpl<3>(x);
+    countMax();
     xAtBuild_ = x;
     ++nBuilds_;
 }
@@ -107,6 +108,12 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
     }
 }
 
+void NeighbourList::countMax() {
+    maxCandidates_ = 0;
+    for (std::size_t i = 0; i < nCentres_; ++i)
+        maxCandidates_ = std::max(maxCandidates_, offsets_[i + 1] - offsets_[i]);
+}
+
 void NeighbourList::buildBruteForce(const std::vector<Vec3>& x, std::size_t nCentres,
                                     double cutoff, double skin) {
     nCentres_ = nCentres; cutoff_ = cutoff; skin_ = skin;
@@ -118,6 +125,7 @@ void NeighbourList::buildBruteForce(const std::vector<Vec3>& x, std::size_t nCen
             if (j != i && mag2(x[i] - x[j]) < rc2) candidates_.push_back(static_cast<int>(j));
         offsets_[i + 1] = candidates_.size();
     }
+    countMax();
     xAtBuild_ = x;
     ++nBuilds_;
 }

@@ -37,15 +37,19 @@ public:
     double cutoff() const { return cutoff_; }
     double skin() const { return skin_; }
     long nBuilds() const { return nBuilds_; }
+    /// Largest candidate count of one centre (for per-thread work buffers).
+    std::size_t maxCandidates() const { return maxCandidates_; }
 
 private:
     template <int D> void buildImpl(const std::vector<Vec3>& x);
+    void countMax();
     std::size_t nCentres_ = 0;
     double cutoff_ = 0, skin_ = 0;
     std::vector<std::size_t> offsets_;
     std::vector<int> candidates_;
     std::vector<Vec3> xAtBuild_;
     long nBuilds_ = 0;
+    std::size_t maxCandidates_ = 0;
     int dim_ = 3;
 };
 

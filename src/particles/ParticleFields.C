@@ -37,6 +37,8 @@ void ParticleFields::compact(const std::vector<char>& keep) {
             x[k] = x[i]; v[k] = v[i]; x0[k] = x0[i]; m[k] = m[i]; rho[k] = rho[i];
             sigma[k] = sigma[i]; material[k] = material[i]; origId[k] = origId[i];
             if (i < nSoil) {
+                dvdt[k] = dvdt[i]; drhodt[k] = drhodt[i]; strainRate[k] = strainRate[i];
+                spin[k] = spin[i];
                 for (auto& f : scalarState) f.second[k] = f.second[i];
                 for (auto& f : tensorState) f.second[k] = f.second[i];
             }

@@ -16,6 +16,7 @@ Usage
 #include "core/dictionary/Dictionary.H"
 #include "core/selection/Registry.H"
 
+#include <algorithm>
 #include <memory>
 
 namespace sgf {
@@ -30,10 +31,11 @@ public:
     double beta() const { return beta_; }
 
     /// Pi_ij for one pair (vr = v_ij . r_ij, r2 = |r_ij|^2).
+    /// Branch-free (zero when the pair separates) with one division, for the pair loop.
     static double pi(double vr, double r2, double h, double cbar, double rhobar, double alpha, double beta) {
-        if (vr >= 0.0) return 0.0;
-        const double phi = h * vr / (r2 + 0.01 * h * h);
-        return (-alpha * cbar * phi + beta * phi * phi) / rhobar;
+        const double hv = h * std::min(vr, 0.0), q = r2 + 0.01 * h * h;
+        // (-alpha cbar phi + beta phi^2) / rhobar with phi = hv / q
+        return hv * (beta * hv - alpha * cbar * q) / (q * q * rhobar);
     }
 
 protected:

@@ -40,7 +40,8 @@ public:
     ConstitutiveModel(const Dictionary& d, int dim);
     virtual ~ConstitutiveModel() = default;
 
-    /// Advance sigma of particles `members` over dt (loop inside, parallel).
+    /// Advance sigma of particles `members` over dt. Serial: the cloud calls it from each
+    /// thread with the members in that thread's particle range (see SphCloud::updateStress).
     virtual void correctStress(ParticleFields& f, const std::vector<int>& members, double dt) = 0;
     /// Declare per-particle state fields this model needs (called once, before use).
     virtual void addState(ParticleFields& f) {}

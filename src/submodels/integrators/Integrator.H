@@ -7,7 +7,9 @@ Description
 
     leapFrog (Eq. 2-21): velocity, density and stress at half steps,
         v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n,  x^{n+1} = x^n + dt_n v^{n+1/2}
-    (the first step kicks by dt/2). One rate evaluation per step.
+    (the first step kicks by dt/2); the rates a^n are evaluated at v, rho, sigma
+    predicted from n-1/2 to n with the previous rates (sigma through the constitutive
+    model). One rate evaluation per step.
     predictorCorrector (Eq. 3-57…3-59, midpoint): rates at n give the state at
     n+1/2; rates at n+1/2 advance n -> n+1. Two evaluations per step.
 
@@ -31,6 +33,16 @@ public:
     virtual void drift(double dt) = 0;        ///< x += v dt (soil and moving walls)
     virtual void saveState() = 0;             ///< remember v, rho, sigma, model state
     virtual void restoreState() = 0;          ///< back to the saved v, rho, sigma, model state (not x)
+    /// Rates at the state predicted dt ahead with the last rates (v, rho, sigma advanced, model
+    /// state and positions unchanged), leaving the state itself as it was. Systems that can,
+    /// fold the prediction into the evaluation; this default goes through the state.
+    virtual void computeRatesAhead(double dt) {
+        saveState();
+        kick(dt);
+        updateStress(dt);
+        computeRates();
+        restoreState();
+    }
 };
 
 class Integrator {

@@ -52,7 +52,29 @@ def analyse(case):
     return dict(a=hi / ri, n=len(x), t=t[-1][0], run=(r_inf - ri) / ri, height=h_inf / ri, flat=flat_top, wall=wall, x=x, r=r)
 
 
+def sweep(path):
+    """Speed against error over the spacings of Allrun -sweep: mean |error| of the run-out and of
+    the final height over the ratios, against the total wall time."""
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+    table = []
+    for dx in sorted({float(r[0]) for r in rows}, reverse=True):
+        rr = [r for r in rows if float(r[0]) == dx]
+        table.append((dx, sum(int(r[2]) for r in rr), np.mean([abs(float(r[5])) for r in rr]),
+                      np.mean([abs(float(r[8])) for r in rr]), sum(float(r[10]) for r in rr)))
+    print('dx_mm  particles(all ratios)  mean|run-out err|  mean|height err|  wall_s(all ratios)')
+    for t in table:
+        print('%-6g %-22d %-18.1f %-17.1f %.0f' % t)
+    t = np.array(table)
+    sgfcase.speed_error_plot([('run-out', 'o-', t[:, 4], t[:, 2], t[:, 0]),
+                              ('final height', 's-', t[:, 4], t[:, 3], t[:, 0])],
+                             'wall time of all ratios [s] (2 cores)', 'mean |error| against the fits [%]',
+                             'axisymmetricColumn: speed against error')
+    return 0
+
+
 def main(cases):
+    if len(cases) == 2 and cases[0] == '--sweep':
+        return sweep(cases[1])
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt

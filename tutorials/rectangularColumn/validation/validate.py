@@ -42,7 +42,23 @@ def wall(case):
         return float('nan')
 
 
+def sweep_plot(path):
+    """Error against wall time of each resolution (Allrun -sweep)."""
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+    series = []
+    for case, mk in [('threeD', 'o-'), ('twoD', 's-')]:
+        r = np.array([[float(v) for v in row[1:]] for row in rows if row[0] == case])
+        if len(r):
+            series.append((case, mk, r[:, 5], np.abs(r[:, 3]), r[:, 0]))
+    sgfcase.speed_error_plot(series, 'wall time [s] (2 cores)', '|run-out error| vs Eq. 2-23 [%]',
+                             'rectangularColumn: speed against error')
+    print(open(path).read())
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == '--sweep':
+        sweep_plot(sys.argv[2])
+        return 0
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt

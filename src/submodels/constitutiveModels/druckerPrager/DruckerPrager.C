@@ -76,7 +76,6 @@ void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& mem
     const long n = static_cast<long>(members.size());
     const double K = el_.K, G = el_.G, c = c_;
     const DruckerPragerConstants dp = dp_;
-#pragma omp parallel for schedule(static)
     for (long k = 0; k < n; ++k) {
         const int i = members[k];
         const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);

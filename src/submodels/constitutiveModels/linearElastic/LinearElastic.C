@@ -9,7 +9,6 @@ LinearElastic::LinearElastic(const Dictionary& d, int dim) : ConstitutiveModel(d
 void LinearElastic::correctStress(ParticleFields& f, const std::vector<int>& members, double dt) {
     const long n = static_cast<long>(members.size());
     const double K = el_.K, G = el_.G;
-#pragma omp parallel for schedule(static)
     for (long k = 0; k < n; ++k) {
         const int i = members[k];
         f.sigma[i] = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);
