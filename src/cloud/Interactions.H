@@ -52,28 +52,49 @@ struct InteractionInput {
     std::vector<double>* threadBusy = nullptr;         ///< seconds each thread spent in the loop
 };
 
-/// Contiguous ranges of centres, one per thread, with about equal work: one unit per
-/// candidate, two per wall candidate (a ghost's velocity and stress are made on the fly),
-/// one per centre. Balanced, and each thread keeps to its own particles in every loop.
-inline std::vector<long> balancedRanges(const NeighbourList& nl, long wallBegin, long wallEnd,
-                                        int nThreads) {
+/// Modelled work of each centre, as a prefix sum (prefix[i] = work of centres before i): one
+/// unit per candidate, two per wall candidate (a ghost's velocity and stress are made on the
+/// fly), one per centre.
+inline std::vector<double> pairCostPrefix(const NeighbourList& nl, long wallBegin, long wallEnd) {
     const auto& off = nl.offsets();
     const auto& cand = nl.candidates();
     const long n = static_cast<long>(nl.nCentres());
-    std::vector<double> cost(n + 1, 0.0); // prefix sums
+    std::vector<double> prefix(n + 1, 0.0);
     for (long i = 0; i < n; ++i) {
         double c = 1.0;
         for (std::size_t k = off[i]; k < off[i + 1]; ++k)
             c += (cand[k] >= wallBegin && cand[k] < wallEnd) ? 2.0 : 1.0;
-        cost[i + 1] = cost[i] + c;
+        prefix[i + 1] = prefix[i] + c;
+    }
+    return prefix;
+}
+
+/// Contiguous ranges of centres, one per thread, of equal work: the modelled work of each
+/// centre times the measured cost per unit (`scale`) of the thread that has it now (`owners`,
+/// the current ranges), so the split follows what the threads really took: a region of the
+/// scene that costs more than modelled, or a slower core. Each thread keeps to its own
+/// particles in every loop; the results do not depend on the split.
+inline std::vector<long> splitByCost(const std::vector<double>& prefix, const std::vector<long>& owners,
+                                     const std::vector<double>& scale, int nThreads) {
+    const long n = static_cast<long>(prefix.size()) - 1;
+    const bool useScale = owners.size() == scale.size() + 1 && owners.back() == n;
+    std::vector<double> w(n + 1, 0.0);
+    std::size_t t = 0;
+    for (long i = 0; i < n; ++i) {
+        double s = 1.0;
+        if (useScale) {
+            while (t + 2 < owners.size() && i >= owners[t + 1]) ++t;
+            s = scale[t];
+        }
+        w[i + 1] = w[i] + s * (prefix[i + 1] - prefix[i]);
     }
     std::vector<long> r(nThreads + 1, n);
     r[0] = 0;
     long i = 0;
-    for (int t = 1; t < nThreads; ++t) {
-        const double target = cost[n] * t / nThreads;
-        while (i < n && cost[i] < target) ++i;
-        r[t] = i;
+    for (int k = 1; k < nThreads; ++k) {
+        const double target = w[n] * k / nThreads;
+        while (i < n && w[i] < target) ++i;
+        r[k] = i;
     }
     return r;
 }

@@ -206,6 +206,29 @@ void SphCloud::setRanges(std::vector<long> r) {
     }
 }
 
+void SphCloud::rebalance(bool measure) {
+    const int T = omp_get_max_threads();
+    if (costPrefix_.size() != f_.nSoil + 1) return;
+    if (measure && ranges_.size() == static_cast<std::size_t>(T) + 1 &&
+        busyAtBalance_.size() == times_.interactionThreads.size() && busyAtBalance_.size() >= static_cast<std::size_t>(T)) {
+        // cost per modelled unit that each thread measured since the last balance
+        std::vector<double> s(T, 1.0);
+        double mean = 0;
+        for (int t = 0; t < T; ++t) {
+            const double model = costPrefix_[ranges_[t + 1]] - costPrefix_[ranges_[t]];
+            const double busy = times_.interactionThreads[t] - busyAtBalance_[t];
+            s[t] = model > 0 && busy > 0 ? busy / model : 0.0;
+            mean += s[t] / T;
+        }
+        if (mean > 0)
+            for (int t = 0; t < T; ++t) threadScale_[t] = s[t] > 0 ? s[t] / mean : 1.0;
+    }
+    if (threadScale_.size() != static_cast<std::size_t>(T)) threadScale_.assign(T, 1.0);
+    setRanges(splitByCost(costPrefix_, ranges_, threadScale_, T));
+    busyAtBalance_ = times_.interactionThreads;
+    evaluationsSinceBalance_ = 0;
+}
+
 template <class Body>
 void SphCloud::forSoilRanges(Body&& body) {
     const int T = static_cast<int>(ranges_.size()) - 1;
@@ -275,8 +298,8 @@ void SphCloud::computeRatesAhead(double dt) {
         if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
             rebuildImages();
             nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
-            setRanges(balancedRanges(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall),
-                                     omp_get_max_threads()));
+            costPrefix_ = pairCostPrefix(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall));
+            rebalance(false);
         }
         refreshImages();
     }
@@ -292,6 +315,7 @@ void SphCloud::computeRatesAhead(double dt) {
         dispatchInteractions();
     }
     if (dt > 0) unpredictStress();
+    if (++evaluationsSinceBalance_ >= 16) rebalance(true); // follow the measured thread times
 }
 
 template <int D>

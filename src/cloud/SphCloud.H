@@ -142,6 +142,11 @@ private:
     long wallCorrections_ = 0;
     void rebuildGuard();
     std::vector<long> ranges_; ///< centres per thread for the interaction loop
+    std::vector<double> costPrefix_;    ///< modelled pair work per centre (prefix sums)
+    std::vector<double> threadScale_;   ///< measured cost per modelled unit, per thread
+    std::vector<double> busyAtBalance_; ///< thread busy times at the last balance
+    int evaluationsSinceBalance_ = 0;
+    void rebalance(bool measure);
     std::vector<PackedParticle<2>> pack2_;
     std::vector<PackedParticle<3>> pack3_;
     // sigma and model state before the leap-frog stress prediction (restored after the rates)
