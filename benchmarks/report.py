@@ -82,6 +82,7 @@ if a2:
     print('gave 0.483 m for the same scene, so the faster loop does not change the answer.')
 
 print('\nReproduce: `./Allwmake && source etc/bashrc && benchmarks/run` (`-quick` skips the 1e6 point and the anchor run).')
-print('\nNotes: the machine is a shared 2-vCPU VM. At times one vCPU runs ~35 % slower than the other; the')
-print('"pair loop busy per thread" figures show it (the work is split by cost, so equal figures mean equal')
-print('cores). Thread efficiency below 100 % is then the slower core, not the code.')
+print('\nNotes: the machine is a shared 2-vCPU VM; the same run can take 30 % longer an hour later. At times')
+print('one vCPU runs ~35 % slower than the other: the thread ranges follow the measured pair-loop times, so')
+print('"pair loop busy per thread" stays equal; what remains of the thread inefficiency is in the parts of a')
+print('step outside the pair loop (constitutive update, prediction, step bookkeeping).')
