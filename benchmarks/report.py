@@ -85,4 +85,5 @@ print('\nReproduce: `./Allwmake && source etc/bashrc && benchmarks/run` (`-quick
 print('\nNotes: the machine is a shared 2-vCPU VM; the same run can take 30 % longer an hour later. At times')
 print('one vCPU runs ~35 % slower than the other: the thread ranges follow the measured pair-loop times, so')
 print('"pair loop busy per thread" stays equal; what remains of the thread inefficiency is in the parts of a')
-print('step outside the pair loop (constitutive update, prediction, step bookkeeping).')
+print('step outside the pair loop (constitutive update, prediction, step bookkeeping), and in the single-core')
+print('boost of this VM: see docs/threadEfficiency.md.')
