@@ -3,9 +3,8 @@
 Description
     Cell-linked-list neighbour search, O(N), and a Verlet list with a skin:
     candidates within (cutoff + skin) are kept and reused until some particle
-    has moved more than skin/2 since the build. Each step the kernel turns the
-    candidates into the active pairs (r < cutoff) with their kernel factors,
-    stored in the same slots (see PairList).
+    has moved more than skin/2 since the build. Each step the pair loop
+    (cloud/Interactions.H) keeps the candidates inside the support.
 
     Lists are "full" (i sees j and j sees i) and each particle's candidates are
     sorted by index, so the sums do not depend on when the list was built or on
@@ -51,17 +50,6 @@ private:
     long nBuilds_ = 0;
     std::size_t maxCandidates_ = 0;
     int dim_ = 3;
-};
-
-/// Active pairs of one step: for centre i, slots [offsets[i], offsets[i] + nActive[i])
-/// hold neighbour j and F = (dW/dr)/r, so that grad_i W_ij = F * (x_i - x_j); W is
-/// filled only when a model asked for kernel values.
-struct PairList {
-    std::vector<int> nActive;
-    std::vector<int> j;
-    std::vector<double> F;
-    std::vector<double> W;
-    bool wantW = false;
 };
 
 } // namespace sgf

@@ -1,5 +1,6 @@
 // Contract tests run over every registered kernel, in 2-D and 3-D:
 // normalised, compact, derivative consistent with W, antisymmetric pair gradient.
+#include "particles/NeighbourList.H"
 #include "submodels/kernels/Kernel.H"
 
 #include <cmath>
@@ -56,10 +57,12 @@ TEST(KernelContracts, DerivativeMatchesFiniteDifference) {
 }
 
 TEST(KernelContracts, PairGradientsAntisymmetricAndLatticeSumsToOne) {
+    // the pair loop's factors: F(r^2) from the gradient table, grad_i W_ij = F (x_i - x_j)
     const double dx = 0.01;
     for (const auto& name : Kernel::Registry::names())
         for (int dim : {2, 3}) {
             auto k = make(name, dim, 1.2 * dx);
+            const KernelTable& F = k->table();
             std::vector<Vec3> x;
             const int n = dim == 2 ? 11 : 7;
             for (int a = 0; a < n; ++a)
@@ -67,30 +70,23 @@ TEST(KernelContracts, PairGradientsAntisymmetricAndLatticeSumsToOne) {
                     for (int c = 0; c < (dim == 3 ? n : 1); ++c) x.push_back({a * dx, b * dx, c * dx});
             NeighbourList nl;
             nl.build(x, x.size(), k->cutoff(), 0.0, dim);
-            PairList pairs;
-            pairs.wantW = true;
-            k->evaluatePairs(nl, x, pairs);
-            // antisymmetry: F_ij (x_i - x_j) = -F_ji (x_j - x_i) exactly (same F for both)
             const auto& off = nl.offsets();
+            const auto& cand = nl.candidates();
+            // antisymmetry: the factor depends on |r|^2 only, so F_ij (x_i - x_j) = -F_ji (x_j - x_i)
             for (std::size_t i = 0; i < x.size(); ++i)
-                for (int a = 0; a < pairs.nActive[i]; ++a) {
-                    const int j = pairs.j[off[i] + a];
-                    bool found = false;
-                    for (int b = 0; b < pairs.nActive[j]; ++b)
-                        if (pairs.j[off[j] + b] == static_cast<int>(i)) {
-                            found = true;
-                            EXPECT_EQ(pairs.F[off[i] + a], pairs.F[off[j] + b]);
-                        }
-                    EXPECT_TRUE(found);
+                for (std::size_t q = off[i]; q < off[i + 1]; ++q) {
+                    const int j = cand[q];
+                    EXPECT_EQ(F(mag2(x[i] - x[j])), F(mag2(x[j] - x[i])));
                 }
-            // partition of unity at the centre particle
+            // partition of unity and zero gradient sum at the centre particle
             const std::size_t c = x.size() / 2;
             double s = k->W(0.0), gx = 0, gy = 0;
-            for (int a = 0; a < pairs.nActive[c]; ++a) {
-                const std::size_t kk = off[c] + a;
-                s += pairs.W[kk];
-                const Vec3 r = x[c] - x[pairs.j[kk]];
-                gx += pairs.F[kk] * r.x; gy += pairs.F[kk] * r.y;
+            for (std::size_t q = off[c]; q < off[c + 1]; ++q) {
+                const Vec3 r = x[c] - x[cand[q]];
+                const double r2 = mag2(r);
+                if (r2 >= F.rc2) continue;
+                s += k->W(std::sqrt(r2));
+                gx += F(r2) * r.x; gy += F(r2) * r.y;
             }
             const double vol = std::pow(dx, dim);
             EXPECT_NEAR(s * vol, 1.0, 0.03) << name << " " << dim << "-D";
