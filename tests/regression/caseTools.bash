@@ -32,3 +32,23 @@ columnCase() {  # columnCase DX: cd into a scratch granularColumn2D (removed on 
     cd "$c" || exit 1
     echo "dx $1;" > system/resolution
 }
+restartPair() {  # restartPair A B TMID TEND: A runs to TEND; B runs to TMID, then restarts to TEND
+    (cd "$1" && sphGeoFoam > log.1 2>&1) || { echo "run A failed"; tail "$1/log.1"; exit 1; }
+    setEntry "$2/system/controlDict" endTime "$3"
+    (cd "$2" && sphGeoFoam > log.1 2>&1) || { echo "run B1 failed"; tail "$2/log.1"; exit 1; }
+    setEntry "$2/system/controlDict" endTime "$4"
+    (cd "$2" && sphGeoFoam > log.2 2>&1) || { echo "run B2 failed"; tail "$2/log.2"; exit 1; }
+    grep -q "starting from $3" "$2/log.2" || { echo "restart did not start from $3"; head -20 "$2/log.2"; exit 1; }
+}
+sameFields() {  # sameFields A B TIME FIELD...: the soil fields of TIME are byte-identical
+    local a=$1 b=$2 t=$3 f fail=0
+    shift 3
+    for f in "$@"; do
+        if cmp -s "$a/$t/lagrangian/soil/$f" "$b/$t/lagrangian/soil/$f"; then
+            echo "identical: $t/lagrangian/soil/$f"
+        else
+            echo "DIFFERENT: $t/lagrangian/soil/$f"; fail=1
+        fi
+    done
+    [ $fail = 0 ] || exit 1
+}

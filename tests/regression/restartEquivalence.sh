@@ -7,21 +7,9 @@ set -u
 a=$(scratchCase granularColumn2D); b=$(scratchCase granularColumn2D)
 trap 'rm -rf "$a" "$b"' EXIT
 for c in "$a" "$b"; do prepareColumn "$c" 0.02 0.01; done
-(cd "$a" && sphGeoFoam > log.1 2>&1) || { echo "run A failed"; tail "$a/log.1"; exit 1; }
-setEntry "$b/system/controlDict" endTime 0.01
-(cd "$b" && sphGeoFoam > log.1 2>&1) || { echo "run B1 failed"; tail "$b/log.1"; exit 1; }
-setEntry "$b/system/controlDict" endTime 0.02
-(cd "$b" && sphGeoFoam > log.2 2>&1) || { echo "run B2 failed"; tail "$b/log.2"; exit 1; }
-grep -q "starting from 0.01" "$b/log.2" || { echo "restart did not start from 0.01"; head -20 "$b/log.2"; exit 1; }
-fail=0
-for f in positions U sigma rho epsilonP dvdt strainRate; do  # displacement = x - x0 is re-derived on restart (last-bit differences)
-    if cmp -s "$a/0.02/lagrangian/soil/$f" "$b/0.02/lagrangian/soil/$f"; then
-        echo "identical: 0.02/lagrangian/soil/$f"
-    else
-        echo "DIFFERENT: 0.02/lagrangian/soil/$f"; fail=1
-    fi
-done
-[ $fail = 0 ] || exit 1
+restartPair "$a" "$b" 0.01 0.02
+# displacement = x - x0 is re-derived on restart (last-bit differences), so it is not compared
+sameFields "$a" "$b" 0.02 positions U sigma rho epsilonP dvdt strainRate
 
 # SIGTERM: writes the current time and exits 0
 setEntry "$a/system/controlDict" endTime 10

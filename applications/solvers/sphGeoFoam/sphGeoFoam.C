@@ -16,6 +16,7 @@ Usage
 #include "core/args/ArgList.H"
 #include "core/time/Time.H"
 #include "functionObjects/FunctionObject.H"
+#include "submodels/softeningLaws/SofteningLaw.H"
 
 #include <cstdio>
 #include <filesystem>
@@ -36,9 +37,10 @@ bool listFamily(const std::string& family) {
     else if (family == "integrator") names = Integrator::Registry::names();
     else if (family == "artificialViscosity") names = ArtificialViscosity::Registry::names();
     else if (family == "functionObject") names = FunctionObject::Registry::names();
+    else if (family == "softening") names = SofteningLaw::Registry::names();
     else {
         std::cerr << "-list: unknown family '" << family
-                  << "'. Valid: kernel constitutive boundary integrator artificialViscosity functionObject\n";
+                  << "'. Valid: kernel constitutive softening boundary integrator artificialViscosity functionObject\n";
         return false;
     }
     for (const auto& n : names) std::cout << n << '\n';

@@ -27,6 +27,21 @@ DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double 
     return c;
 }
 
+namespace {
+/// The smooth-cone return for the multiplier dgamma: s scaled, p moved by the dilation.
+ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dgamma, double K, double G,
+                        const DruckerPragerConstants& dp) {
+    ReturnResult r;
+    const double scale = sqrtJ2 > 0 ? 1.0 - G * dgamma / sqrtJ2 : 0.0;
+    const double pNew = p - 3.0 * K * dp.alphaPsi * dgamma;
+    r.sigma = scale * s;
+    r.sigma.xx += pNew; r.sigma.yy += pNew; r.sigma.zz += pNew;
+    r.dEpsP = dp.kappa * dgamma;
+    r.mode = 1;
+    return r;
+}
+} // namespace
+
 ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
                                  const DruckerPragerConstants& dp, double c) {
     ReturnResult r;
@@ -36,15 +51,7 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * c;
     if (f <= 0.0) { r.sigma = trial; return r; }
     const double dgamma = f / (G + 9.0 * dp.alpha * K * dp.alphaPsi);
-    if (sqrtJ2 - G * dgamma >= 0.0 || dp.alpha <= 0.0) {
-        const double scale = sqrtJ2 > 0 ? 1.0 - G * dgamma / sqrtJ2 : 0.0;
-        const double pNew = p - 3.0 * K * dp.alphaPsi * dgamma;
-        r.sigma = scale * s;
-        r.sigma.xx += pNew; r.sigma.yy += pNew; r.sigma.zz += pNew;
-        r.dEpsP = dp.kappa * dgamma;
-        r.mode = 1;
-        return r;
-    }
+    if (sqrtJ2 - G * dgamma >= 0.0 || dp.alpha <= 0.0) return coneReturn(s, p, sqrtJ2, dgamma, K, G, dp);
     // apex: hydrostatic stress at the cone tip
     const double pApex = dp.kappa * c / (3.0 * dp.alpha);
     r.sigma = SymmTensor(pApex, 0, 0, pApex, 0, pApex);
@@ -53,9 +60,44 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     return r;
 }
 
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
+                                 const DruckerPragerConstants& dp, const SofteningLaw& law,
+                                 double epsP0, int* iterations) {
+    ReturnResult r;
+    const double p = trial.tr() / 3.0;
+    const SymmTensor s = dev(trial);
+    const double sqrtJ2 = std::sqrt(0.5 * ddot(s, s));
+    const double c0 = law.c(epsP0);
+    const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * c0;
+    if (iterations) *iterations = 0;
+    if (f <= 0.0) { r.sigma = trial; return r; }
+    const double Ge = G + 9.0 * dp.alpha * K * dp.alphaPsi;
+    auto g = [&](double x) {
+        return sqrtJ2 - Ge * x + 3.0 * dp.alpha * p - dp.kappa * law.c(epsP0 + dp.kappa * x);
+    };
+    // bracket: g(0) = f > 0; c >= 0 gives g <= 0 at hi
+    double lo = 0.0, hi = (sqrtJ2 + std::max(3.0 * dp.alpha * p, 0.0)) / Ge;
+    double x = f / Ge, gx = g(x); // the perfectly plastic step as the first guess
+    const double tol = 1e-12 * (sqrtJ2 + dp.kappa * c0 + std::abs(3.0 * dp.alpha * p));
+    int it = 0;
+    for (; it < 100 && std::abs(gx) > tol; ++it) {
+        if (gx > 0) lo = x; else hi = x;
+        const double dg = -Ge - dp.kappa * dp.kappa * law.Hp(epsP0 + dp.kappa * x);
+        double xn = dg < 0 ? x - gx / dg : -1.0;
+        if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi); // Newton left the bracket: bisect
+        x = xn;
+        gx = g(x);
+        if (hi - lo < 1e-15 * std::max(hi, 1e-300)) break;
+    }
+    if (iterations) *iterations = it;
+    if (sqrtJ2 - G * x >= 0.0 || dp.alpha <= 0.0) return coneReturn(s, p, sqrtJ2, x, K, G, dp);
+    // apex, with the cohesion the cone step reached
+    return druckerPragerReturn(trial, K, G, dp, law.c(epsP0 + dp.kappa * x));
+}
+
 DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : ConstitutiveModel(d, dim) {
     auto kw = commonKeywords();
-    kw.insert(kw.end(), {"phi", "psi", "c", "matching"});
+    kw.insert(kw.end(), {"phi", "psi", "c", "matching", "softening"});
     d.checkKeywords(kw);
     const double phi = d.get<double>("phi");
     const double psi = d.getOrDefault<double>("psi", 0.0);
@@ -63,6 +105,12 @@ DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : ConstitutiveModel(d
     if (psi < 0 || psi > phi) d.error("psi", "dilation angle must lie in [0, phi]");
     c_ = d.getOrDefault<double>("c", 0.0);
     if (c_ < 0) d.error("c", "cohesion must be >= 0");
+    if (d.found("softening")) {
+        if (d.found("c")) d.error("softening", "give either a constant c or a softening law, not both");
+        if (!d.isDict("softening")) d.error("softening", "expected a sub-dictionary softening { type ...; }");
+        softening_ = SofteningLaw::New(d.subDict("softening"));
+        c_ = softening_->c(0.0);
+    }
     const std::string matching = d.getWordOrDefault(
         "matching", {"planeStrain", "outerCone", "innerCone", "shear"},
         dim == 2 ? "planeStrain" : "outerCone");
@@ -76,6 +124,17 @@ void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& mem
     const long n = static_cast<long>(members.size());
     const double K = el_.K, G = el_.G, c = c_;
     const DruckerPragerConstants dp = dp_;
+    if (softening_) {
+        const SofteningLaw& law = *softening_;
+        for (long k = 0; k < n; ++k) {
+            const int i = members[k];
+            const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);
+            const ReturnResult r = druckerPragerReturn(trial, K, G, dp, law, epsP[i]);
+            f.sigma[i] = r.sigma;
+            epsP[i] += r.dEpsP;
+        }
+        return;
+    }
     for (long k = 0; k < n; ++k) {
         const int i = members[k];
         const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);

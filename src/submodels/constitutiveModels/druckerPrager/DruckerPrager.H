@@ -1,13 +1,18 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Drucker-Prager elastoplasticity, non-associated, perfectly plastic
-    (theory.md §2; de Souza Neto, Peric & Owen 2008 §8.3):
+    Drucker-Prager elastoplasticity, non-associated, perfectly plastic or with
+    a strain-softening cohesion c(epsP) (theory.md §2; de Souza Neto, Peric &
+    Owen 2008 §8.3):
         f   = sqrt(J2) + alpha I1 - kappa c
         Phi = sqrt(J2) + alphaPsi I1
     Return mapping: trial s*, p*; if f* > 0,
         dgamma = f* / (G + 9 alpha K alphaPsi),
         s = (1 - G dgamma / sqrt(J2*)) s*,  p = p* - 3 K alphaPsi dgamma;
+    with softening, dgamma solves the consistency equation (theory.md §2)
+        sqrt(J2*) - G dgamma + 3 alpha (p* - 3 K alphaPsi dgamma) - kappa c(epsP_n + kappa dgamma) = 0
+    by a Newton iteration safeguarded by bisection (the slope -G - 9 alpha K alphaPsi
+    - kappa^2 Hp can vanish for steep softening);
     if the cone return passes the apex (sqrt(J2*) < G dgamma) the stress is put
     on the apex, p = kappa c / (3 alpha), s = 0 (for c = 0: sigma = 0, the
     "tension cracking" treatment of Bui et al. 2008).
@@ -26,12 +31,18 @@ Usage
             type druckerPrager; rho 2650; K 0.7e6; nu 0.3;
             phi 19.8; psi 0; c 0; matching planeStrain;
         }
+        clay
+        {
+            type druckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; matching shear;
+            softening { type linear; cPeak 69e3; Hp -1e7; cResidual 15e3; }
+        }
     }
 
     | keyword  | meaning                                   | units | default            |
     | phi      | friction angle                            | deg   | -                  |
     | psi      | dilation angle                            | deg   | 0                  |
-    | c        | cohesion                                  | Pa    | 0                  |
+    | c        | cohesion (perfect plasticity)             | Pa    | 0                  |
+    | softening| c(epsP) law instead of c (SofteningLaw.H) | -     | none               |
     | matching | planeStrain, outerCone, innerCone, shear  | -     | planeStrain (2-D), outerCone (3-D) |
 
 References
@@ -39,6 +50,9 @@ References
     Chen (2013) Eq. 2-8…2-12, 3-36…3-42.
 \*---------------------------------------------------------------------------*/
 #include "submodels/constitutiveModels/ConstitutiveModel.H"
+#include "submodels/softeningLaws/SofteningLaw.H"
+
+#include <memory>
 
 namespace sgf {
 
@@ -58,6 +72,12 @@ struct ReturnResult {
 ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
                                  const DruckerPragerConstants& dp, double c);
 
+/// Rate-independent return mapping with a softening cohesion c(epsP) from epsP0;
+/// `iterations` (if given) receives the Newton/bisection iteration count.
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
+                                 const DruckerPragerConstants& dp, const SofteningLaw& law,
+                                 double epsP0, int* iterations = nullptr);
+
 class DruckerPrager : public ConstitutiveModel {
 public:
     DruckerPrager(const Dictionary& d, int dim);
@@ -65,10 +85,12 @@ public:
     void correctStress(ParticleFields& f, const std::vector<int>& members, double dt) override;
     const DruckerPragerConstants& constants() const { return dp_; }
     double cohesion() const { return c_; }
+    const SofteningLaw* softening() const { return softening_.get(); }
 
 private:
     DruckerPragerConstants dp_;
     double c_;
+    std::unique_ptr<SofteningLaw> softening_;
 };
 
 } // namespace sgf
