@@ -27,8 +27,6 @@ DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double 
     return c;
 }
 
-namespace {
-/// The smooth-cone return for the multiplier dgamma: s scaled, p moved by the dilation.
 ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dgamma, double K, double G,
                         const DruckerPragerConstants& dp) {
     ReturnResult r;
@@ -40,7 +38,6 @@ ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dga
     r.mode = 1;
     return r;
 }
-} // namespace
 
 ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
                                  const DruckerPragerConstants& dp, double c) {
@@ -95,9 +92,13 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     return druckerPragerReturn(trial, K, G, dp, law.c(epsP0 + dp.kappa * x));
 }
 
-DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : ConstitutiveModel(d, dim) {
+DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : DruckerPrager(d, dim, {}) {}
+
+DruckerPrager::DruckerPrager(const Dictionary& d, int dim, const std::vector<std::string>& extraKeywords)
+    : ConstitutiveModel(d, dim) {
     auto kw = commonKeywords();
     kw.insert(kw.end(), {"phi", "psi", "c", "matching", "softening"});
+    kw.insert(kw.end(), extraKeywords.begin(), extraKeywords.end());
     d.checkKeywords(kw);
     const double phi = d.get<double>("phi");
     const double psi = d.getOrDefault<double>("psi", 0.0);

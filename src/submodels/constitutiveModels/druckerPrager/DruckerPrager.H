@@ -68,6 +68,11 @@ struct ReturnResult {
     int mode = 0;     ///< 0 elastic, 1 cone, 2 apex
 };
 
+/// The smooth-cone return of the trial (deviator s, pressure p, sqrt(J2) of s) for the
+/// multiplier dgamma: s scaled by 1 - G dgamma / sqrt(J2), p moved by the dilation.
+ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dgamma, double K, double G,
+                        const DruckerPragerConstants& dp);
+
 /// Rate-independent return mapping of a trial stress (perfect plasticity, cohesion c).
 ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
                                  const DruckerPragerConstants& dp, double c);
@@ -86,6 +91,10 @@ public:
     const DruckerPragerConstants& constants() const { return dp_; }
     double cohesion() const { return c_; }
     const SofteningLaw* softening() const { return softening_.get(); }
+
+protected:
+    /// For models built on this one: their own keywords are allowed besides these.
+    DruckerPrager(const Dictionary& d, int dim, const std::vector<std::string>& extraKeywords);
 
 private:
     DruckerPragerConstants dp_;
