@@ -36,4 +36,15 @@ public:
     virtual double Hp(double epsP) const = 0;
 };
 
+/// A cohesion that does not change (models use it where no softening law is given).
+class ConstantCohesion : public SofteningLaw {
+public:
+    explicit ConstantCohesion(double c) : c_(c) {}
+    double c(double) const override { return c_; }
+    double Hp(double) const override { return 0.0; }
+
+private:
+    double c_;
+};
+
 } // namespace sgf

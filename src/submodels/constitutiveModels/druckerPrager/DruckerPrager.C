@@ -97,7 +97,7 @@ DruckerPrager::DruckerPrager(const Dictionary& d, int dim) : DruckerPrager(d, di
 DruckerPrager::DruckerPrager(const Dictionary& d, int dim, const std::vector<std::string>& extraKeywords)
     : ConstitutiveModel(d, dim) {
     auto kw = commonKeywords();
-    kw.insert(kw.end(), {"phi", "psi", "c", "matching", "softening"});
+    kw.insert(kw.end(), {"phi", "psi", "c", "matching", "softening", "mkz"});
     kw.insert(kw.end(), extraKeywords.begin(), extraKeywords.end());
     d.checkKeywords(kw);
     const double phi = d.get<double>("phi");
@@ -116,21 +116,36 @@ DruckerPrager::DruckerPrager(const Dictionary& d, int dim, const std::vector<std
         "matching", {"planeStrain", "outerCone", "innerCone", "shear"},
         dim == 2 ? "planeStrain" : "outerCone");
     dp_ = DruckerPragerConstants::fromAngles(phi, psi, matching);
+    if (d.found("mkz")) {
+        if (!d.isDict("mkz")) d.error("mkz", "expected a sub-dictionary mkz { a ...; b ...; d ...; }");
+        mkz_ = std::make_unique<MkzModulus>(d.subDict("mkz"));
+    }
 }
 
-void DruckerPrager::addState(ParticleFields& f) { f.addScalar("epsilonP"); }
+double DruckerPrager::shearModulus(ParticleFields& f, int i, double dt, double cNow) const {
+    if (!mkz_) return el_.G;
+    const double tauF = std::sqrt(2.0 / 3.0) * (dp_.kappa * cNow - dp_.alpha * f.sigma[i].tr());
+    return mkz_->step(f, i, dt, el_.G, c_ > 0 ? cNow / c_ : 1.0, tauF);
+}
+
+void DruckerPrager::addState(ParticleFields& f) {
+    f.addScalar("epsilonP");
+    if (mkz_) mkz_->addState(f);
+}
 
 void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& members, double dt) {
     auto& epsP = f.scalarState.at("epsilonP");
     const long n = static_cast<long>(members.size());
     const double K = el_.K, G = el_.G, c = c_;
     const DruckerPragerConstants dp = dp_;
-    if (softening_) {
-        const SofteningLaw& law = *softening_;
+    if (softening_ || mkz_) {
+        const ConstantCohesion constant(c);
+        const SofteningLaw& law = softening_ ? *softening_ : static_cast<const SofteningLaw&>(constant);
         for (long k = 0; k < n; ++k) {
             const int i = members[k];
-            const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);
-            const ReturnResult r = druckerPragerReturn(trial, K, G, dp, law, epsP[i]);
+            const double Gi = shearModulus(f, i, dt, law.c(epsP[i]));
+            const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, Gi);
+            const ReturnResult r = druckerPragerReturn(trial, K, Gi, dp, law, epsP[i]);
             f.sigma[i] = r.sigma;
             epsP[i] += r.dEpsP;
         }

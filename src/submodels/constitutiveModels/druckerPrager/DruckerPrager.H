@@ -43,6 +43,7 @@ Usage
     | psi      | dilation angle                            | deg   | 0                  |
     | c        | cohesion (perfect plasticity)             | Pa    | 0                  |
     | softening| c(epsP) law instead of c (SofteningLaw.H) | -     | none               |
+    | mkz      | cyclic nonlinearity inside the yield surface (mkz/MkzModulus.H) | - | none |
     | matching | planeStrain, outerCone, innerCone, shear  | -     | planeStrain (2-D), outerCone (3-D) |
 
 References
@@ -50,6 +51,7 @@ References
     Chen (2013) Eq. 2-8…2-12, 3-36…3-42.
 \*---------------------------------------------------------------------------*/
 #include "submodels/constitutiveModels/ConstitutiveModel.H"
+#include "submodels/constitutiveModels/mkz/MkzModulus.H"
 #include "submodels/softeningLaws/SofteningLaw.H"
 
 #include <memory>
@@ -91,15 +93,20 @@ public:
     const DruckerPragerConstants& constants() const { return dp_; }
     double cohesion() const { return c_; }
     const SofteningLaw* softening() const { return softening_.get(); }
+    const MkzModulus* mkz() const { return mkz_.get(); }
 
 protected:
     /// For models built on this one: their own keywords are allowed besides these.
     DruckerPrager(const Dictionary& d, int dim, const std::vector<std::string>& extraKeywords);
+    /// Shear modulus of particle i's elastic predictor over dt: G, or the MKZ tangent (which
+    /// advances the MKZ state) when the material has one.
+    double shearModulus(ParticleFields& f, int i, double dt, double cNow) const;
 
 private:
     DruckerPragerConstants dp_;
     double c_;
     std::unique_ptr<SofteningLaw> softening_;
+    std::unique_ptr<MkzModulus> mkz_;
 };
 
 } // namespace sgf

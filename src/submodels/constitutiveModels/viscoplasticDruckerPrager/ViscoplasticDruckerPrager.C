@@ -54,12 +54,13 @@ ViscoplasticDruckerPrager::ViscoplasticDruckerPrager(const Dictionary& d, int di
 
 void ViscoplasticDruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& members, double dt) {
     auto& epsP = f.scalarState.at("epsilonP");
-    const double K = el_.K, G = el_.G;
+    const double K = el_.K;
     const DruckerPragerConstants& dp = constants();
     const SofteningLaw& law = softening() ? *softening() : static_cast<const SofteningLaw&>(constant_);
     for (const int i : members) {
-        const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, G);
-        const ReturnResult r = viscoplasticReturn(trial, K, G, dp, law, epsP[i], dt, gamma1_, gamma2_);
+        const double Gi = shearModulus(f, i, dt, law.c(epsP[i]));
+        const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, Gi);
+        const ReturnResult r = viscoplasticReturn(trial, K, Gi, dp, law, epsP[i], dt, gamma1_, gamma2_);
         f.sigma[i] = r.sigma;
         epsP[i] += r.dEpsP;
     }

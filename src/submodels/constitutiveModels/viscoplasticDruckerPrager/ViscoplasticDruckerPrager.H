@@ -29,7 +29,7 @@ Usage
     | keyword   | meaning                                        | units | default |
     | gamma1    | viscosity time (0: rate independent)           | s     | -       |
     | gamma2    | rate exponent                                  | -     | -       |
-    | (others)  | as druckerPrager: phi psi c softening matching | -     | -       |
+    | (others)  | as druckerPrager: phi psi c softening matching mkz | - | -     |
 
 References
     Peirce, Shih & Needleman (1984); Chen (2013) Eq. 3-38…3-42.
@@ -42,17 +42,6 @@ namespace sgf {
 ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
                                 const SofteningLaw& law, double epsP0, double dt, double gamma1,
                                 double gamma2, int* iterations = nullptr);
-
-/// A cohesion that does not change (for the viscoplastic return of a perfectly plastic material).
-class ConstantCohesion : public SofteningLaw {
-public:
-    explicit ConstantCohesion(double c) : c_(c) {}
-    double c(double) const override { return c_; }
-    double Hp(double) const override { return 0.0; }
-
-private:
-    double c_;
-};
 
 class ViscoplasticDruckerPrager : public DruckerPrager {
 public:
