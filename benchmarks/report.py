@@ -47,7 +47,9 @@ base = R.get(('terms2D-elastic-noViscosity', 2))
 for v, label in [('elastic-noViscosity', 'linearElastic, no artificial viscosity'),
                  ('elastic', 'linearElastic, Monaghan viscosity'),
                  ('druckerPrager-noViscosity', 'druckerPrager, no artificial viscosity'),
-                 ('druckerPrager', 'druckerPrager, Monaghan viscosity')]:
+                 ('druckerPrager', 'druckerPrager, Monaghan viscosity'),
+                 ('viscoplasticSoftening', 'viscoplasticDruckerPrager + linear softening, viscosity'),
+                 ('viscoplasticSoftening-mkz', 'viscoplastic + softening + MKZ, viscosity')]:
     r = R.get(('terms2D-' + v, 2))
     if r and base:
         print('| %s | %.2f | %.2f |' % (label, r['rate'], base['rate'] / r['rate']))
