@@ -109,6 +109,7 @@ void SphCloud::rebuildGuard() {
         skip[w] = wallRemoved_[w] || wallParams_[w].kind != BoundaryKind::ghost;
     guard_.build(f_.x, f_.nSoil, wallNormal_, wallDistance_, f_.material,
                  static_cast<int>(walls_.size()), skip);
+    for (std::size_t w = 0; w < walls_.size(); ++w) guard_.setVelocity(static_cast<int>(w), wallParams_[w].velocity);
 }
 
 void SphCloud::setupMaterials(const Dictionary& props) {
@@ -140,7 +141,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         WallPairParams p;
         p.kind = model->kind();
         if (auto* g = dynamic_cast<GhostParticles*>(model.get())) {
-            p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); hasGhost_ = true;
+            p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); p.velocity = g->velocity(); hasGhost_ = true;
         } else if (auto* r = dynamic_cast<Repulsive*>(model.get())) {
             p.D = r->D(); p.r0 = r->r0(); p.p1 = r->p1(); p.p2 = r->p2(); hasRepulsive_ = true;
         }
@@ -172,7 +173,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
                 throw InputError("wall particle " + std::to_string(k) + " has wallId " +
                                  std::to_string(wid[k]) + " outside the wall list");
             const std::size_t i = f_.append(walls->positions[k], wm[k], 0.0, static_cast<int>(wid[k]), -1 - static_cast<long>(k));
-            if (auto* U = walls->findVector("U")) f_.v[i] = (*U)[k];
+            f_.v[i] = wallParams_[wid[k]].velocity; // a wall particle moves with its wall
             wallNormal_.push_back(wn[k]);
             wallDistance_.push_back(wd[k]);
         }
@@ -437,8 +438,16 @@ void SphCloud::unpredictStress() {
 
 void SphCloud::drift(double dt) {
     Stopwatch sw(times_.integration);
+    // walls first (prescribed motion), so the soil is kept out of where they are now
+    for (std::size_t k = 0; k < f_.nWall; ++k) {
+        const std::size_t i = f_.nSoil + k;
+        const Vec3& vw = wallParams_[f_.material[i]].velocity;
+        f_.x[i] += dt * vw;
+        f_.v[i] = vw;
+    }
+    for (std::size_t w = 0; w < wallParams_.size(); ++w)
+        if (mag2(wallParams_[w].velocity) > 0) guard_.translate(static_cast<int>(w), dt * wallParams_[w].velocity);
     const bool guard = !guard_.planes().empty();
-    long hits = 0;
     std::vector<long> threadHits(ranges_.size(), 0);
     forSoilRanges([&](int t, long b, long e) {
         long h = 0;
@@ -448,14 +457,7 @@ void SphCloud::drift(double dt) {
         }
         threadHits[t] += h;
     });
-    for (long h : threadHits) hits += h;
-    wallCorrections_ += hits;
-    for (std::size_t k = 0; k < f_.nWall; ++k) {
-        const std::size_t i = f_.nSoil + k;
-        const Vec3& vw = wallParams_[f_.material[i]].velocity;
-        f_.x[i] += dt * vw;
-        f_.v[i] = vw;
-    }
+    for (long h : threadHits) wallCorrections_ += h;
 }
 
 void SphCloud::saveState() {

@@ -4,7 +4,8 @@ namespace sgf {
 
 GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, double)
     : BoundaryModel(d, name) {
-    d.checkKeywords({"type", "slip", "betaMax", "removeAt"});
+    d.checkKeywords({"type", "slip", "betaMax", "removeAt", "velocity"});
+    velocity_ = d.getOrDefault<Vec3>("velocity", Vec3{});
     noSlip_ = d.getWordOrDefault("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip";
     betaMax_ = d.getOrDefault<double>("betaMax", 1.5);
     if (betaMax_ < 1.0) d.error("betaMax", "betaMax must be >= 1");

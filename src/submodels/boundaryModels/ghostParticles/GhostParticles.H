@@ -17,11 +17,14 @@ Description
 
 Usage
     floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
+    piston { type ghostParticles; slip noSlip; velocity (0 -0.01 0); }   // a wall that moves
 
     | keyword  | meaning                          | default |
     | slip     | noSlip or freeSlip               | noSlip  |
     | betaMax  | cap of beta (Zhu et al.)         | 1.5     |
     | removeAt | time at which the wall vanishes  | never   |
+    | velocity | translation velocity of the wall [m/s]; its particles move with it and
+    |          | the ghosts' no-slip velocity is taken from it     | (0 0 0) |
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
@@ -36,6 +39,8 @@ public:
     BoundaryKind kind() const override { return BoundaryKind::ghost; }
     bool noSlip() const { return noSlip_; }
     double betaMax() const { return betaMax_; }
+    /// Translation velocity of the wall (zero for a fixed wall).
+    const Vec3& velocity() const { return velocity_; }
 
     /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
     static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA,
@@ -49,6 +54,7 @@ public:
 private:
     bool noSlip_;
     double betaMax_;
+    Vec3 velocity_;
 };
 
 } // namespace sgf

@@ -12,7 +12,7 @@ void PenetrationGuard::build(const std::vector<Vec3>& x, std::size_t first,
     const double big = 1e300;
     for (int w = 0; w < nWalls; ++w) {
         if (w < static_cast<int>(skip.size()) && skip[w]) continue;
-        Plane p{Vec3{}, 0.0, Vec3{big, big, big}, Vec3{-big, -big, -big}};
+        Plane p{Vec3{}, 0.0, Vec3{big, big, big}, Vec3{-big, -big, -big}, w, Vec3{}};
         bool any = false, planar = true;
         double scale = 0;
         for (std::size_t k = 0; k < normal.size(); ++k) {

@@ -10,8 +10,8 @@ Description
     left at 9 m/s). The guard treats each plane wall as impenetrable: after the
     drift, a soil particle found inside a wall's layer (the box of its wall
     particles) is reflected to the fluid side of the plane and loses the
-    velocity component into the wall (a perfectly plastic impact, as a rigid
-    wall gives).
+    velocity component into the wall, relative to the wall if it moves (a
+    perfectly plastic impact, as a rigid wall gives).
 
     A wall is guarded when all its particles share one normal and one plane
     (setParticles' box walls and gates); other walls are left to the ghosts.
@@ -29,6 +29,8 @@ public:
         Vec3 n;          ///< unit normal, towards the soil
         double offset;   ///< plane: dot(x, n) = offset
         Vec3 lo, hi;     ///< box of the wall's particles (the layer the soil must not enter)
+        int wall = -1;   ///< wall id
+        Vec3 velocity;   ///< the wall's translation velocity
     };
 
     /// Planes of the walls from their particles (x, normal, distance to the plane, wall id);
@@ -46,13 +48,23 @@ public:
             const double d = dot(x, p.n) - p.offset;
             if (d >= 0.0) continue;
             x -= (2.0 * d) * p.n;
-            const double vn = dot(v, p.n);
+            const double vn = dot(v - p.velocity, p.n); // relative to a moving wall
             if (vn < 0.0) v -= vn * p.n;
             hit = true;
         }
         return hit;
     }
     const std::vector<Plane>& planes() const { return planes_; }
+    /// Translation velocity of wall `wall` (its particles move with it).
+    void setVelocity(int wall, const Vec3& v) {
+        for (Plane& p : planes_)
+            if (p.wall == wall) p.velocity = v;
+    }
+    /// Move the plane of wall `wall` by d (a translating wall).
+    void translate(int wall, const Vec3& d) {
+        for (Plane& p : planes_)
+            if (p.wall == wall) { p.offset += dot(d, p.n); p.lo += d; p.hi += d; }
+    }
 
 private:
     std::vector<Plane> planes_;
