@@ -401,6 +401,10 @@ void SphCloud::kick(double dt) {
 
 void SphCloud::updateStress(double dt) {
     Stopwatch sw(times_.constitutive);
+    updateStressNoTimer(dt);
+}
+
+void SphCloud::updateStressNoTimer(double dt) {
     // each thread updates the particles of its own range (the ones its interaction loop wrote)
     forSoilRanges([&](int t, long, long) {
         for (auto& m : materials_)
@@ -408,32 +412,39 @@ void SphCloud::updateStress(double dt) {
     });
 }
 
+void SphCloud::snapshotStress(StressSnapshot& snap) {
+    const std::size_t n = f_.nSoil;
+    snap.sigma.resize(n);
+    for (const auto& kv : f_.scalarState) snap.scalar[kv.first].resize(n);
+    for (const auto& kv : f_.tensorState) snap.tensor[kv.first].resize(n);
+    forSoilRanges([&](int, long b, long e) {
+        std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, snap.sigma.begin() + b);
+        for (const auto& kv : f_.scalarState)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.scalar.at(kv.first).begin() + b);
+        for (const auto& kv : f_.tensorState)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.tensor.at(kv.first).begin() + b);
+    });
+}
+
+void SphCloud::restoreStress(const StressSnapshot& snap) {
+    forSoilRanges([&](int, long b, long e) {
+        std::copy(snap.sigma.begin() + b, snap.sigma.begin() + e, f_.sigma.begin() + b);
+        for (const auto& kv : snap.scalar)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.scalarState.at(kv.first).begin() + b);
+        for (const auto& kv : snap.tensor)
+            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.tensorState.at(kv.first).begin() + b);
+    });
+}
+
 void SphCloud::predictStress(double dt) {
     Stopwatch sw(times_.constitutive);
-    const std::size_t n = f_.nSoil;
-    sigmaPred0_.resize(n);
-    for (const auto& kv : f_.scalarState) scalarPred0_[kv.first].resize(n);
-    for (const auto& kv : f_.tensorState) tensorPred0_[kv.first].resize(n);
-    forSoilRanges([&](int t, long b, long e) {
-        std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, sigmaPred0_.begin() + b);
-        for (const auto& kv : f_.scalarState)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, scalarPred0_.at(kv.first).begin() + b);
-        for (const auto& kv : f_.tensorState)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, tensorPred0_.at(kv.first).begin() + b);
-        for (auto& m : materials_)
-            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
-    });
+    snapshotStress(predicted0_);
+    updateStressNoTimer(dt);
 }
 
 void SphCloud::unpredictStress() {
     Stopwatch sw(times_.constitutive);
-    forSoilRanges([&](int, long b, long e) {
-        std::copy(sigmaPred0_.begin() + b, sigmaPred0_.begin() + e, f_.sigma.begin() + b);
-        for (const auto& kv : scalarPred0_)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.scalarState.at(kv.first).begin() + b);
-        for (const auto& kv : tensorPred0_)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, f_.tensorState.at(kv.first).begin() + b);
-    });
+    restoreStress(predicted0_);
 }
 
 void SphCloud::drift(double dt) {
@@ -465,18 +476,14 @@ void SphCloud::saveState() {
     const std::size_t n = f_.nSoil;
     v0_.assign(f_.v.begin(), f_.v.begin() + n);
     rho0_.assign(f_.rho.begin(), f_.rho.begin() + n);
-    sigma0_.assign(f_.sigma.begin(), f_.sigma.begin() + n);
-    for (const auto& kv : f_.scalarState) scalar0_[kv.first].assign(kv.second.begin(), kv.second.end());
-    for (const auto& kv : f_.tensorState) tensor0_[kv.first].assign(kv.second.begin(), kv.second.end());
+    snapshotStress(saved0_);
 }
 
 void SphCloud::restoreState() {
     Stopwatch sw(times_.integration);
     std::copy(v0_.begin(), v0_.end(), f_.v.begin());
     std::copy(rho0_.begin(), rho0_.end(), f_.rho.begin());
-    std::copy(sigma0_.begin(), sigma0_.end(), f_.sigma.begin());
-    for (const auto& kv : scalar0_) std::copy(kv.second.begin(), kv.second.end(), f_.scalarState[kv.first].begin());
-    for (const auto& kv : tensor0_) std::copy(kv.second.begin(), kv.second.end(), f_.tensorState[kv.first].begin());
+    restoreStress(saved0_);
 }
 
 void SphCloud::evolve(double dt) { integrator_->step(*this, dt); }

@@ -149,10 +149,17 @@ private:
     void rebalance(bool measure);
     std::vector<PackedParticle<2>> pack2_;
     std::vector<PackedParticle<3>> pack3_;
-    // sigma and model state before the leap-frog stress prediction (restored after the rates)
-    std::vector<SymmTensor> sigmaPred0_;
-    std::map<std::string, std::vector<double>> scalarPred0_;
-    std::map<std::string, std::vector<SymmTensor>> tensorPred0_;
+    /// sigma and model state of the soil, saved and put back by thread range
+    struct StressSnapshot {
+        std::vector<SymmTensor> sigma;
+        std::map<std::string, std::vector<double>> scalar;
+        std::map<std::string, std::vector<SymmTensor>> tensor;
+    };
+    void snapshotStress(StressSnapshot& snap);
+    void restoreStress(const StressSnapshot& snap);
+    void updateStressNoTimer(double dt);
+    StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
+    StressSnapshot saved0_;     ///< saveState() of two-stage integrators
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
@@ -160,9 +167,6 @@ private:
     // saved state for two-stage integrators
     std::vector<Vec3> v0_;
     std::vector<double> rho0_;
-    std::vector<SymmTensor> sigma0_;
-    std::map<std::string, std::vector<double>> scalar0_;
-    std::map<std::string, std::vector<SymmTensor>> tensor0_;
 };
 
 } // namespace sgf
