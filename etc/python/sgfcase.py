@@ -5,6 +5,7 @@
     times = sgfcase.times('.')                       # [(0.0, '0'), (0.05, '0.05'), ...]
     c = sgfcase.read_cloud('.', times[-1][1])        # dict: 'positions' (N,3), 'U' (N,3), 'epsilonP' (N,) ...
     d = sgfcase.read_dat('postProcessing/front/0/runout.dat')   # columns as a 2-D array
+    t, v = sgfcase.read_probe('postProcessing/tip/0/displacement')  # v: (times, probes, components)
 """
 import os
 import re
@@ -91,6 +92,32 @@ def read_cloud(case, time_name, cloud='soil'):
 def read_dat(path):
     rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
     return np.array(rows, dtype=float)
+
+
+def wall_time(log='log.sphGeoFoam'):
+    """The run's last ClockTime [s] from a solver log (nan when there is none)."""
+    try:
+        m = re.findall(r'ClockTime = ([0-9.]+)', open(log).read())
+        return float(m[-1]) if m else float('nan')
+    except OSError:
+        return float('nan')
+
+
+def read_probe(path):
+    """An OpenFOAM probe file (probes, particleProbes, probeHistories): times and values
+    shaped (times, probes, components)."""
+    t, vals = [], []
+    for line in open(path):
+        if not line.strip() or line.startswith('#'):
+            continue
+        head, _, rest = line.strip().partition(' ')
+        t.append(float(head))
+        groups = re.findall(r'\(([^)]*)\)', rest)
+        if groups:
+            vals.append([[float(x) for x in g.split()] for g in groups])
+        else:
+            vals.append([[float(x)] for x in rest.split()])
+    return np.array(t), np.array(vals)
 
 
 def speed_error_plot(series, xlabel, ylabel, title, path='validation/speedError.png'):

@@ -77,6 +77,18 @@ struct Region {
     std::string action, material;
     bool hasU = false;
     Vec3 U;
+    bool hasGradU = false;
+    double gradU[3][3] = {}; ///< OpenFOAM's grad(U): gradU[i][j] = dU_j/dx_i
+    Vec3 origin;             ///< where U is the given value
+
+    /// U + (x - origin) . gradU
+    Vec3 velocityAt(const Vec3& x) const {
+        Vec3 u = U;
+        if (hasGradU)
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) u[j] += (x[i] - origin[i]) * gradU[i][j];
+        return u;
+    }
 
     bool inside(Vec3 x, int dim, double eps) const {
         if (dim == 2) x.z = 0;
@@ -214,14 +226,28 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     if (r.found("fields")) {
         if (g.action == "delete") r.error("fields", "fields cannot be set on deleted particles (action delete)");
         const Dictionary& f = r.subDict("fields");
-        f.checkKeywords({"U"});
+        f.checkKeywords({"U", "gradU", "origin"});
         if (f.found("U")) {
             g.hasU = true;
             g.U = f.get<Vec3>("U");
             if (dim == 2 && g.U.z != 0) f.error("U", "a 2-D case needs U.z = 0");
         }
+        if (f.found("gradU")) {
+            // a linear field, U + (x - origin) . gradU (OpenFOAM's tensor order xx xy xz yx ... zz)
+            const auto t = f.get<std::vector<double>>("gradU");
+            if (t.size() != 9)
+                f.error("gradU", "expected a tensor of 9 components (xx xy xz yx yy yz zx zy zz) [1/s], found " +
+                                     std::to_string(t.size()));
+            g.hasU = g.hasGradU = true;
+            for (int k = 0; k < 9; ++k) g.gradU[k / 3][k % 3] = t[k];
+            if (dim == 2 && (t[2] != 0 || t[5] != 0 || t[6] != 0 || t[7] != 0 || t[8] != 0))
+                f.error("gradU", "a 2-D case has only the in-plane components xx xy yx yy");
+            g.origin = scale * f.getOrDefault<Vec3>("origin", Vec3{});
+        } else if (f.found("origin")) {
+            f.error("origin", "origin is the point of a linear field: give gradU too");
+        }
     } else if (g.action == "setFields") {
-        r.error("action", "setFields needs a 'fields { U (..); }' sub-dictionary");
+        r.error("action", "setFields needs a 'fields { U (..); }' sub-dictionary (optionally with gradU and origin: a linear field)");
     }
     return g;
 }
@@ -307,7 +333,7 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
                 continue;
             }
             if (mi >= 0) res.material[p] = mi;
-            if (g.hasU) res.U[p] = g.U;
+            if (g.hasU) res.U[p] = g.velocityAt(c.x[p]);
         }
         res.count.push_back(n);
         res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material));

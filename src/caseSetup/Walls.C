@@ -68,7 +68,7 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
         if (!walls.isDict(name))
             walls.error(name, "expected a wall sub-dictionary '" + name + " { type plane; point (..); normal (..); }'");
         const Dictionary& w = walls.subDict(name);
-        w.checkKeywords({"type", "point", "normal", "min", "max", "layers", "density", "U"});
+        w.checkKeywords({"type", "point", "normal", "min", "max", "layers", "overhang", "density", "U"});
         w.getWordOrDefault("type", {"plane"}, "plane");
         Vec3 n = w.get<Vec3>("normal");
         if (dim == 2 && n.z != 0) w.error("normal", "a 2-D wall needs a normal in the x-y plane (z = 0)");
@@ -84,9 +84,15 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
         Vec3 hi = w.found("max") ? scale * w.get<Vec3>("max") : shi;
         for (int e = 0; e < dim; ++e)
             if (lo[e] > hi[e]) w.error("max", std::string("max is below min in ") + "xyz"[e]);
-        const double ext = layers * dx;
-        lo -= ext * Vec3(1, 1, 1);
-        hi += ext * Vec3(1, 1, 1);
+        // the layers go behind the plane; along the plane the wall reaches `overhang` spacings
+        // beyond min/max (default: as many as layers, to close the corners of a box)
+        const int overhang = w.getOrDefault<int>("overhang", layers);
+        if (overhang < 0 || overhang > 20) w.error("overhang", "expected a number of spacings in [0, 20]");
+        for (int e = 0; e < 3; ++e) {
+            const double ext = (std::abs(n[e]) > 1e-12 ? layers : overhang) * dx;
+            lo[e] -= ext;
+            hi[e] += ext;
+        }
         if (dim == 2) lo.z = hi.z = 0;
         const double density = w.getOrDefault<double>("density", defaultDensity);
         if (!(density > 0)) w.error("density", "expected a positive density [kg/m^3]");

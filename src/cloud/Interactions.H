@@ -6,9 +6,15 @@ Description
     inviscid scene has no viscosity code and a scene without ghost or repulsive
     walls has no wall branch in the loop that runs.
         drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
-        dv_i/dt   = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij + g
+        dv_i/dt   = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I
+                               + f_ij^n (R_i + R_j)) . grad_i W_ij + g
         L_i       = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij
         strain rate = sym(L), spin = skew(L)
+    With the kernel gradient correction (Bonet & Lok 1999; Randles & Libersky
+    1996) L is multiplied by B^-1, B = -sum_j (m_j/rho_j) r_ij (x) grad_i W_ij,
+    which makes the velocity gradient exact for a linear field also where the
+    support is cut (free surfaces): the outer fibres of a bent beam then take
+    their full strain. The momentum equation stays in its conservative form.
     For a (soil i, ghost j) pair the ghost carries i's stress and density and
     Zhu's velocity (GhostParticles.H); a repulsive wall particle only pushes.
 
@@ -49,6 +55,8 @@ struct InteractionInput {
     const std::vector<Vec3>* wallNormal = nullptr;     ///< per wall particle (index - nSoil)
     const std::vector<double>* wallDistance = nullptr; ///< per wall particle
     double dMin = 0;                                   ///< floor of dA (0.5 particle spacing)
+    const KernelTable* artificialStressF = nullptr;    ///< f^n = (W(r)/W(dx))^n against r^2
+    const SymmTensor* R = nullptr;                     ///< artificial stress per particle (walls: 0)
     std::vector<double>* threadBusy = nullptr;         ///< seconds each thread spent in the loop
 };
 
@@ -99,7 +107,40 @@ inline std::vector<long> splitByCost(const std::vector<double>& prefix, const st
     return r;
 }
 
-template <int D, bool AV, bool Ghost, bool Repulsive>
+/// L <- L B^-1 for the kernel gradient correction; B is left alone (L unchanged) where it is
+/// nearly singular (a particle with too few neighbours to span the space).
+template <int D>
+inline void correctGradient(double (&L)[3][3], const double (&B)[3][3]) {
+    if constexpr (D == 2) {
+        const double det = B[0][0] * B[1][1] - B[0][1] * B[1][0];
+        if (!(det > 0.05)) return; // B ~ I inside the body; det -> 0 at a lone particle
+        const double i00 = B[1][1] / det, i01 = -B[0][1] / det, i10 = -B[1][0] / det, i11 = B[0][0] / det;
+        for (int a = 0; a < 2; ++a) {
+            const double l0 = L[a][0], l1 = L[a][1];
+            L[a][0] = l0 * i00 + l1 * i10;
+            L[a][1] = l0 * i01 + l1 * i11;
+        }
+    } else {
+        const double c00 = B[1][1] * B[2][2] - B[1][2] * B[2][1], c01 = B[1][2] * B[2][0] - B[1][0] * B[2][2],
+                     c02 = B[1][0] * B[2][1] - B[1][1] * B[2][0];
+        const double det = B[0][0] * c00 + B[0][1] * c01 + B[0][2] * c02;
+        if (!(det > 0.02)) return;
+        double inv[3][3];
+        inv[0][0] = c00 / det; inv[1][0] = c01 / det; inv[2][0] = c02 / det;
+        inv[0][1] = (B[0][2] * B[2][1] - B[0][1] * B[2][2]) / det;
+        inv[1][1] = (B[0][0] * B[2][2] - B[0][2] * B[2][0]) / det;
+        inv[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
+        inv[0][2] = (B[0][1] * B[1][2] - B[0][2] * B[1][1]) / det;
+        inv[1][2] = (B[0][2] * B[1][0] - B[0][0] * B[1][2]) / det;
+        inv[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
+        for (int a = 0; a < 3; ++a) {
+            const double l0 = L[a][0], l1 = L[a][1], l2 = L[a][2];
+            for (int b = 0; b < 3; ++b) L[a][b] = l0 * inv[0][b] + l1 * inv[1][b] + l2 * inv[2][b];
+        }
+    }
+}
+
+template <int D, bool AV, bool Ghost, bool Repulsive, bool AS, bool KGC>
 void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const NeighbourList& nl,
               const std::vector<long>& ranges, const InteractionInput& in) {
     const int nSoilI = static_cast<int>(f.nSoil);
@@ -134,6 +175,7 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
             // pass 2: the pair sums
             double ax = 0, ay = 0, az = 0, drho = 0;
             double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
+            double Bxx = 0, Bxy = 0, Bxz = 0, Byy = 0, Byz = 0, Bzz = 0; // B is symmetric: r (x) F r
             for (int q = 0; q < nA; ++q) {
                 const int j = active[q];
                 const double r2 = activeR2[q];
@@ -148,6 +190,8 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                 double Sxx = a.Pxx + b.Pxx, Sxy = a.Pxy + b.Pxy, Syy = a.Pyy + b.Pyy;
                 double Sxz = 0, Syz = 0, Szz = 0;
                 if constexpr (D == 3) { Sxz = a.Pxz + b.Pxz; Syz = a.Pyz + b.Pyz; Szz = a.Pzz + b.Pzz; }
+                SymmTensor Rj; // artificial stress of j (a ghost's is set below)
+                if constexpr (AS) Rj = in.R[j];
                 if constexpr (Ghost || Repulsive) {
                     if (j >= nSoilI && j < wallEnd) {
                         const WallPairParams& w = (*in.walls)[f.material[j]];
@@ -169,7 +213,16 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                             const SymmTensor Pj = w.noSlip ? Pi : mirror(Pi, n);
                             Sxx = Pi.xx + Pj.xx; Sxy = Pi.xy + Pj.xy; Syy = Pi.yy + Pj.yy;
                             if constexpr (D == 3) { Sxz = Pi.xz + Pj.xz; Syz = Pi.yz + Pj.yz; Szz = Pi.zz + Pj.zz; }
+                            if constexpr (AS) Rj = w.noSlip ? in.R[i] : mirror(in.R[i], n);
                         }
+                    }
+                }
+                if constexpr (AS) {
+                    const SymmTensor& Ri = in.R[i];
+                    const double fn = (*in.artificialStressF)(r2);
+                    Sxx += fn * (Ri.xx + Rj.xx); Sxy += fn * (Ri.xy + Rj.xy); Syy += fn * (Ri.yy + Rj.yy);
+                    if constexpr (D == 3) {
+                        Sxz += fn * (Ri.xz + Rj.xz); Syz += fn * (Ri.yz + Rj.yz); Szz += fn * (Ri.zz + Rj.zz);
                     }
                 }
                 const double mj = b.m;
@@ -192,6 +245,10 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                     ax += mj * (Sxx * gx + Sxy * gy);
                     ay += mj * (Sxy * gx + Syy * gy);
                 }
+                if constexpr (KGC) {
+                    Bxx -= vol * rx * gx; Bxy -= vol * rx * gy; Byy -= vol * ry * gy;
+                    if constexpr (D == 3) { Bxz -= vol * rx * gz; Byz -= vol * ry * gz; Bzz -= vol * rz * gz; }
+                }
                 // L^{ab} += vol (v_j - v_i)^a g^b = -vol v_ij^a g^b
                 Lxx -= vol * vx * gx; Lxy -= vol * vx * gy;
                 Lyx -= vol * vy * gx; Lyy -= vol * vy * gy;
@@ -199,6 +256,14 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                     Lxz -= vol * vx * gz; Lyz -= vol * vy * gz;
                     Lzx -= vol * vz * gx; Lzy -= vol * vz * gy; Lzz -= vol * vz * gz;
                 }
+            }
+            if constexpr (KGC) {
+                double L[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
+                const double B[3][3] = {{Bxx, Bxy, Bxz}, {Bxy, Byy, Byz}, {Bxz, Byz, Bzz}};
+                correctGradient<D>(L, B);
+                Lxx = L[0][0]; Lxy = L[0][1]; Lxz = L[0][2];
+                Lyx = L[1][0]; Lyy = L[1][1]; Lyz = L[1][2];
+                Lzx = L[2][0]; Lzy = L[2][1]; Lzz = L[2][2];
             }
             f.dvdt[i] = {ax + in.gravity.x, ay + in.gravity.y, D == 3 ? az + in.gravity.z : 0.0};
             f.drhodt[i] = drho;

@@ -2,6 +2,8 @@
 #include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
 #include "submodels/boundaryModels/symmetryPlane/SymmetryPlane.H"
+#include "submodels/tensileInstability/artificialStress/ArtificialStress.H"
+#include "submodels/tensileInstability/conservativeSmoothing/ConservativeSmoothing.H"
 
 #include <algorithm>
 #include <omp.h>
@@ -37,7 +39,7 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     : name_(name), geom_(geom) {
     props.checkKeywords({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
                          "artificialViscosity", "gravity", "neighbourSkin", "forceCourant",
-                         "materials", "boundaries"});
+                         "materials", "boundaries", "tensileInstability", "kernelGradientCorrection"});
     if (geom_.dim != 2 && geom_.dim != 3) throw InputError("dimension must be 2 or 3");
     if (!(geom_.spacing > 0)) throw InputError("particle spacing must be positive");
     const double ratio = props.getOrDefault<double>("smoothingLengthRatio", 1.2);
@@ -47,7 +49,19 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     kernel_ = Kernel::New(props.subDict("kernel"), geom_.dim, h_);
     integrator_ = Integrator::New(props.subDict("integrator"));
     viscosity_ = ArtificialViscosity::New(props.subDict("artificialViscosity"));
+    if (props.found("tensileInstability")) {
+        tensile_ = TensileInstability::New(props.subDict("tensileInstability"));
+    } else {
+        Dictionary none;
+        none.set("type", "none");
+        tensile_ = TensileInstability::New(none);
+    }
+    if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
+        const double Wdx = kernel_->W(geom_.spacing), n = as->exponent();
+        artificialStressF_ = kernel_->tabulate([&](double r) { return std::pow(kernel_->W(r) / Wdx, n); });
+    }
     gravity_ = props.getOrDefault<Vec3>("gravity", Vec3{});
+    kernelCorrection_ = props.getOrDefault<bool>("kernelGradientCorrection", false);
     skin_ = props.getOrDefault<double>("neighbourSkin", 0.25) * kernel_->cutoff();
     if (skin_ < 0) props.error("neighbourSkin", "skin must be >= 0");
     forceCourant_ = props.getOrDefault<double>("forceCourant", 0.25);
@@ -292,18 +306,20 @@ void SphCloud::refreshImages() {
     }
 }
 
+void SphCloud::ensureNeighbours() {
+    Stopwatch sw(times_.neighbour);
+    if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
+        rebuildImages();
+        nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
+        costPrefix_ = pairCostPrefix(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall));
+        rebalance(false);
+    }
+    refreshImages();
+}
+
 void SphCloud::computeRatesAhead(double dt) {
     ratesValid_ = true;
-    {
-        Stopwatch sw(times_.neighbour);
-        if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
-            rebuildImages();
-            nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
-            costPrefix_ = pairCostPrefix(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall));
-            rebalance(false);
-        }
-        refreshImages();
-    }
+    ensureNeighbours();
     // sigma to the evaluation time through the constitutive model, as the step's own update
     // does: a linear extrapolation with the last effective rate is cheaper but leaves the
     // yield surface (a particle just returned to the apex is predicted in tension), and a
@@ -336,6 +352,22 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
     }
     });
+    if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
+        // R from the stress at the evaluation time (theory.md §1); zero where nothing is in tension
+        R_.assign(f_.size(), SymmTensor{});
+        std::vector<long> tensile(ranges_.size(), 0);
+        forSoilRanges([&](int t, long b, long e) {
+            long k = 0;
+            for (long i = b; i < e; ++i) k += ArtificialStress::tensor(f_.sigma[i], pack[i].rho, as->epsilon(), R_[i]);
+            tensile[t] += k;
+        });
+        nTensile_ = 0;
+        for (long k : tensile) nTensile_ += k;
+        for (std::size_t i = nReal; i < f_.size(); ++i) {
+            const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
+            R_[i] = plane.reflectTensor(R_[f_.imageSource[i]]);
+        }
+    }
     for (long i = nSoil; i < nReal; ++i) { // walls: the soil particle supplies the rest
         PackedParticle<D>& p = pack[i];
         p = PackedParticle<D>{};
@@ -365,18 +397,26 @@ void SphCloud::dispatchInteractions() {
     in.wallNormal = &wallNormal_;
     in.wallDistance = &wallDistance_;
     in.dMin = 0.5 * geom_.spacing;
+    in.artificialStressF = &artificialStressF_;
+    in.R = R_.data();
     times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges_.size() - 1), 0.0);
     in.threadBusy = &times_.interactionThreads;
     const bool av = viscosity_->active();
     const bool g = hasGhost_ && f_.nWall > 0, r = hasRepulsive_ && f_.nWall > 0;
-    const int key = (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
+    // the artificial-stress variant runs only while some particle is in tension
+    const bool as = tensile_->kind() == TensileInstability::Kind::artificialStress && nTensile_ > 0;
+    const int key = kernelCorrection_ << 5 | as << 4 | (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
     switch (key) {
-#define SGF_CASE(D, A, G, R) \
-    case ((D == 3) << 3 | A << 2 | G << 1 | R): interact<D, A, G, R>(f_, pack##D##_, nl_, ranges_, in); break;
-        SGF_CASE(2, 0, 0, 0) SGF_CASE(2, 0, 0, 1) SGF_CASE(2, 0, 1, 0) SGF_CASE(2, 0, 1, 1)
-        SGF_CASE(2, 1, 0, 0) SGF_CASE(2, 1, 0, 1) SGF_CASE(2, 1, 1, 0) SGF_CASE(2, 1, 1, 1)
-        SGF_CASE(3, 0, 0, 0) SGF_CASE(3, 0, 0, 1) SGF_CASE(3, 0, 1, 0) SGF_CASE(3, 0, 1, 1)
-        SGF_CASE(3, 1, 0, 0) SGF_CASE(3, 1, 0, 1) SGF_CASE(3, 1, 1, 0) SGF_CASE(3, 1, 1, 1)
+#define SGF_CASE(K, S, D, A, G, R) \
+    case (K << 5 | S << 4 | (D == 3) << 3 | A << 2 | G << 1 | R): \
+        interact<D, A, G, R, S, K>(f_, pack##D##_, nl_, ranges_, in); break;
+#define SGF_CASES(K, S) \
+        SGF_CASE(K, S, 2, 0, 0, 0) SGF_CASE(K, S, 2, 0, 0, 1) SGF_CASE(K, S, 2, 0, 1, 0) SGF_CASE(K, S, 2, 0, 1, 1) \
+        SGF_CASE(K, S, 2, 1, 0, 0) SGF_CASE(K, S, 2, 1, 0, 1) SGF_CASE(K, S, 2, 1, 1, 0) SGF_CASE(K, S, 2, 1, 1, 1) \
+        SGF_CASE(K, S, 3, 0, 0, 0) SGF_CASE(K, S, 3, 0, 0, 1) SGF_CASE(K, S, 3, 0, 1, 0) SGF_CASE(K, S, 3, 0, 1, 1) \
+        SGF_CASE(K, S, 3, 1, 0, 0) SGF_CASE(K, S, 3, 1, 0, 1) SGF_CASE(K, S, 3, 1, 1, 0) SGF_CASE(K, S, 3, 1, 1, 1)
+        SGF_CASES(0, 0) SGF_CASES(0, 1) SGF_CASES(1, 0) SGF_CASES(1, 1)
+#undef SGF_CASES
 #undef SGF_CASE
     }
 }
@@ -385,7 +425,8 @@ std::string SphCloud::loopVariant() const {
     std::ostringstream s;
     s << geom_.dim << "-D, viscosity " << (viscosity_->active() ? "on" : "off") << ", ghost walls "
       << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off")
-      << ", symmetry planes " << symmetry_.size();
+      << ", symmetry planes " << symmetry_.size() << ", tensile instability " << tensile_->describe()
+      << ", kernel gradient correction " << (kernelCorrection_ ? "on" : "off");
     return s.str();
 }
 
@@ -486,7 +527,19 @@ void SphCloud::restoreState() {
     restoreStress(saved0_);
 }
 
-void SphCloud::evolve(double dt) { integrator_->step(*this, dt); }
+void SphCloud::evolve(double dt) {
+    if (auto* cs = dynamic_cast<ConservativeSmoothing*>(tensile_.get())) {
+        ensureNeighbours();
+        Stopwatch sw(times_.integration);
+        InteractionInput walls;
+        walls.walls = &wallParams_;
+        walls.wallNormal = &wallNormal_;
+        walls.wallDistance = &wallDistance_;
+        walls.dMin = 0.5 * geom_.spacing;
+        cs->apply(f_, nl_, kernel_->valueTable(), ranges_, walls);
+    }
+    integrator_->step(*this, dt);
+}
 
 double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
     double cMax = 0, aMax = 0;
@@ -502,6 +555,51 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
     return std::min(dtC, dtF);
 }
 
+
+int SphCloud::wallIndex(const std::string& wallName) const {
+    for (std::size_t w = 0; w < geom_.wallNames.size(); ++w)
+        if (geom_.wallNames[w] == wallName && !wallRemoved_[w]) return static_cast<int>(w);
+    return -1;
+}
+
+SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
+    WallLoad load;
+    const long nSoil = static_cast<long>(f_.nSoil);
+    const long wallBegin = nSoil, wallEnd = nSoil + static_cast<long>(f_.nWall);
+    for (long j = wallBegin; j < wallEnd; ++j)
+        if (f_.material[j] == wallId) { ++load.nParticles; load.centroid += f_.x[j]; }
+    if (load.nParticles == 0 || nl_.nCentres() != f_.nSoil) return load;
+    load.centroid = (1.0 / static_cast<double>(load.nParticles)) * load.centroid;
+    const WallPairParams& w = wallParams_[wallId];
+    const KernelTable& F = kernel_->table();
+    const auto& off = nl_.offsets();
+    const auto& cand = nl_.candidates();
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+#pragma omp parallel for reduction(+ : fx, fy, fz, tx, ty, tz) schedule(static)
+    for (long i = 0; i < nSoil; ++i) {
+        const SymmTensor Pi = (1.0 / (f_.rho[i] * f_.rho[i])) * f_.sigma[i];
+        for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
+            const long j = cand[k];
+            if (j < wallBegin || j >= wallEnd || f_.material[j] != wallId) continue;
+            const Vec3 r = f_.x[i] - f_.x[j];
+            const double r2 = mag2(r);
+            if (r2 >= F.rc2) continue;
+            Vec3 onSoil; // force on soil particle i from wall particle j
+            if (w.kind == BoundaryKind::repulsive) {
+                onSoil = f_.m[i] * Repulsive::force(r, std::sqrt(r2), w.D, w.r0, w.p1, w.p2);
+            } else {
+                const SymmTensor S = Pi + (w.noSlip ? Pi : mirror(Pi, wallNormal_[j - wallBegin]));
+                onSoil = (f_.m[i] * f_.m[j] * F(r2)) * dot(S, r);
+            }
+            const Vec3 arm = f_.x[j] - origin, t = cross(arm, -1.0 * onSoil);
+            fx -= onSoil.x; fy -= onSoil.y; fz -= onSoil.z;
+            tx += t.x; ty += t.y; tz += t.z;
+        }
+    }
+    load.force = {fx, fy, fz};
+    load.torque = {tx, ty, tz};
+    return load;
+}
 
 double SphCloud::elasticEnergy() const {
     double e = 0;

@@ -17,6 +17,8 @@ Usage (constant/cloudProperties)
     forceCourant         0.25;     // dt <= forceCourant sqrt(h/|a|)
     materials  { sand { type druckerPrager; rho 2650; K 0.7e6; nu 0.3; phi 19.8; } }
     boundaries { floor { type ghostParticles; } gate { type ghostParticles; removeAt 0.1; } }
+    tensileInstability { type artificialStress; epsilon 0.3; n 4; }   // optional; default none
+    kernelGradientCorrection yes;  // strain rate and spin exact for linear fields (Bonet & Lok 1999); default no
 \*---------------------------------------------------------------------------*/
 #include "cloud/Interactions.H"
 #include "core/dictionary/Dictionary.H"
@@ -29,6 +31,7 @@ Usage (constant/cloudProperties)
 #include "submodels/boundaryModels/ghostParticles/PenetrationGuard.H"
 #include "submodels/integrators/Integrator.H"
 #include "submodels/kernels/Kernel.H"
+#include "submodels/tensileInstability/TensileInstability.H"
 
 #include <memory>
 #include <string>
@@ -96,6 +99,16 @@ public:
     long nNeighbourBuilds() const { return nl_.nBuilds(); }
     /// Times a soil particle was put back out of a wall (PenetrationGuard.H).
     long nWallCorrections() const { return wallCorrections_; }
+    /// Particles in tension at the last evaluation (artificial stress only).
+    long nTensile() const { return nTensile_; }
+    /// Load that the soil puts on a wall (theory.md §3, the study's Eq. 3-62...3-64): the reaction
+    /// of the pair forces, f_j = -sum_i m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2) . grad_i W_ij
+    /// (a ghost's stress is its soil partner's, as in the pair loop; a repulsive wall takes
+    /// minus its push), summed over the wall's particles; torque about `origin`.
+    struct WallLoad { Vec3 force, torque; long nParticles = 0; Vec3 centroid; };
+    WallLoad wallLoad(int wallId, const Vec3& origin) const;
+    /// Wall id of a wall name, or -1.
+    int wallIndex(const std::string& wallName) const;
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }
@@ -121,6 +134,7 @@ private:
     void refreshImages();
     template <int D> void packState(std::vector<PackedParticle<D>>& pack, double dt);
     void dispatchInteractions();
+    void ensureNeighbours(); ///< rebuild the lists when a particle moved too far; refresh the images
 
     std::string name_;
     CloudGeometry geom_;
@@ -128,6 +142,10 @@ private:
     std::unique_ptr<Kernel> kernel_;
     std::unique_ptr<Integrator> integrator_;
     std::unique_ptr<ArtificialViscosity> viscosity_;
+    std::unique_ptr<TensileInstability> tensile_;
+    KernelTable artificialStressF_;  ///< (W(r)/W(dx))^n against r^2
+    std::vector<SymmTensor> R_;      ///< artificial stress per particle
+    long nTensile_ = 0;              ///< particles with a tensile principal stress (last evaluation)
     std::vector<Material> materials_;
     std::vector<double> soundSpeed_; ///< per material
     std::vector<std::unique_ptr<BoundaryModel>> walls_;      ///< per wall id
@@ -162,7 +180,7 @@ private:
     StressSnapshot saved0_;     ///< saveState() of two-stage integrators
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
-    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
+    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false, kernelCorrection_ = false;
     PhaseTimes times_;
     // saved state for two-stage integrators
     std::vector<Vec3> v0_;

@@ -14,7 +14,7 @@ Usage
     }
 
     | keyword         | meaning                          | default |
-    | type            | cloudInfo, runout                | -       |
+    | type            | cloudInfo, runout, particleProbes, wallLoads | - |
     | executeInterval | run every N steps                | 1       |
     | enabled         | switch off without deleting      | yes     |
 \*---------------------------------------------------------------------------*/

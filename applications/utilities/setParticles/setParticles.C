@@ -48,11 +48,13 @@ Usage
         sphere    { centre (..); radius 5; action setFields; fields { U (1 0 0); } }
         polygon   { points ((0 0) (10 0) (0 10)); zMin 0; zMax 1; action delete; }
         halfSpace { point (..); normal (..); action delete; invert no; }
-    );
+        box       { min (..); max (..); action setFields;       // a linear field:
+                    fields { U (0 0 0); gradU (0 2 0 0 0 0 0 0 0); origin (0 0 0); } }
+    );                                                          // U + (x - origin).gradU
     walls
     {
         floor { type plane; point (0 0 0); normal (0 1 0); min (-10 -10 0); max (210 0 0);
-                layers 3; density 2650; U (0 0 0); }
+                layers 3; density 2650; U (0 0 0); }   // overhang N: spacings beyond min/max (default: layers)
     }
 
     See README.md in this folder for every keyword and its rules.

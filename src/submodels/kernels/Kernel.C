@@ -25,4 +25,20 @@ const KernelTable& Kernel::table() const {
     return table_;
 }
 
+KernelTable Kernel::tabulate(const std::function<double(double r)>& g) const {
+    const int n = 8192;
+    const double rc = cutoff();
+    KernelTable t;
+    t.rc2 = rc * rc;
+    t.invDr2 = n / t.rc2;
+    t.F.resize(n + 2, 0.0);
+    for (int k = 0; k < n; ++k) t.F[k] = g(std::sqrt(k * t.rc2 / n));
+    return t;
+}
+
+const KernelTable& Kernel::valueTable() const {
+    if (valueTable_.F.empty()) valueTable_ = tabulate([this](double r) { return W(r); });
+    return valueTable_;
+}
+
 } // namespace sgf

@@ -16,6 +16,8 @@ Usage (constant/cloudProperties)
 #include "core/selection/Registry.H"
 
 #include <memory>
+#include <functional>
+#include <vector>
 
 namespace sgf {
 
@@ -52,13 +54,17 @@ public:
     virtual double dWdr(double r) const = 0;
     /// The gradient factor table (built on first use).
     const KernelTable& table() const;
+    /// W against r^2, for the terms that need the kernel value (built on first use).
+    const KernelTable& valueTable() const;
+    /// g(r) tabulated against r^2 on [0, cutoff^2], zero at the cut-off.
+    KernelTable tabulate(const std::function<double(double r)>& g) const;
 
 protected:
     int dim_;
     double h_;
 
 private:
-    mutable KernelTable table_;
+    mutable KernelTable table_, valueTable_;
 };
 
 /// Shared implementation; Derived provides inline w(q) and dwdq(q) (unnormalised) and norm().

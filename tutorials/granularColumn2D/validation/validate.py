@@ -9,7 +9,6 @@ Writes validation/result.txt (one line) and validation/granularColumn2D.png.
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
@@ -22,14 +21,6 @@ A = H0 / L0
 REF = {'Eq. 2-23 (1.6a)': L0 * (1 + 1.6 * A), 'Lagree 2011 (1.2a)': L0 * (1 + 1.2 * A)}
 EPS_UNDISTURBED = 1e-2   # accumulated plastic strain below 1 % counts as undisturbed (the release wave
                          # leaves ~1e-3 in the static wedge; the sheared band is > 0.1)
-
-
-def wall_time(log='log.sphGeoFoam'):
-    try:
-        m = re.findall(r'ClockTime = ([0-9.]+)', open(log).read())
-        return float(m[-1]) if m else float('nan')
-    except OSError:
-        return float('nan')
 
 
 def analyse(dx_mm):
@@ -50,7 +41,7 @@ def analyse(dx_mm):
     und_top = x[und, 1].max() + 0.5 * dx if und.any() else 0.0
     und_right = x[und & (x[:, 1] > H0 - 2 * dx), 0].max() if (und & (x[:, 1] > H0 - 2 * dx)).any() else 0.0
     res = dict(time=t[-1][0], n=len(x), front=front, front_any=front_any, height=height, und_frac=und.mean(),
-               und_top=und_top, und_right=und_right, wall=wall_time())
+               und_top=und_top, und_right=und_right, wall=sgfcase.wall_time())
     return c, res
 
 

@@ -1,0 +1,55 @@
+#pragma once
+/*---------------------------------------------------------------------------*\
+Description
+    Conservative smoothing (Randles & Libersky 1996; theory.md §1, study
+    App. B): at the start of every step the soil's velocity and density are
+    relaxed towards their neighbour average,
+        v_i <- v_i + alpha sum_j (2 m_j / (rho_i + rho_j)) (v_j - v_i) W_ij
+        rho_i <- rho_i + alpha sum_j (2 m_j / (rho_i + rho_j)) (rho_j - rho_i) W_ij
+    over soil neighbours, symmetry images and ghost-wall particles; a ghost
+    takes part with the velocity it has in the interaction loop (Zhu's
+    no-slip or free-slip value, GhostParticles.H) and the soil particle's
+    density, so a clamped end stays clamped. (Leaving the walls out pulls the
+    particles at a clamp towards the free-moving ones above: a clamped beam
+    then swings as if pinned, at twice its period.) Between soil particles
+    the pair weight m_i m_j / rhobar_ij W_ij is symmetric: momentum is
+    conserved except for what the walls take.
+    It needs no artificial viscosity (App. B), but dissipates: the study
+    measures 4.5 % damping of a free cantilever against 0.5 % for artificial
+    stress.
+
+Usage
+    tensileInstability { type conservativeSmoothing; alpha 0.05; }
+
+    | keyword | meaning                            | default |
+    | alpha   | relaxation coefficient (< 0.5)     | 0.05    |
+\*---------------------------------------------------------------------------*/
+#include "cloud/Interactions.H"
+#include "particles/NeighbourList.H"
+#include "particles/ParticleFields.H"
+#include "submodels/kernels/Kernel.H"
+#include "submodels/tensileInstability/TensileInstability.H"
+
+#include <vector>
+
+namespace sgf {
+
+class ConservativeSmoothing : public TensileInstability {
+public:
+    explicit ConservativeSmoothing(const Dictionary& d);
+    Kind kind() const override { return Kind::conservativeSmoothing; }
+    std::string describe() const override;
+    double alpha() const { return alpha_; }
+
+    /// Smooth v and rho of the soil [0, nSoil), each thread over its range of centres.
+    /// `W` tabulates the kernel value against r^2; `walls` gives the ghost walls (as the pair loop's).
+    void apply(ParticleFields& f, const NeighbourList& nl, const KernelTable& W, const std::vector<long>& ranges,
+               const InteractionInput& walls);
+
+private:
+    double alpha_ = 0.05;
+    std::vector<Vec3> dv_;
+    std::vector<double> drho_;
+};
+
+} // namespace sgf

@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""cantileverBeam validation: first-mode period against the beam formula, damping by logarithmic
+decrement, and a check for particle clumping (the tensile instability).
+
+Reference (cases.md B.4; study App. B, Eq. B-3; Gray, Monaghan & Swift 2001):
+  omega = (beta L)^2 / L^2 * sqrt(E H^2 / (12 rho (1 - nu^2))),  beta L = 1.875  ->  T = 0.1906 s
+  the study's SPH: T = 0.2 s; damping 0.5 % with artificial stress, 4.5 % with conservative
+  smoothing (the physical answer is zero).
+  ./validate.py --method M --dx DX      one run: validation/result.txt and validation/tip_<M>.png
+  ./validate.py --summary FILE          the runs listed in FILE: table and validation/speedError.png
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+import sgfcase  # noqa: E402
+
+L, H, E, RHO, NU = 1.0, 0.2, 1.92e8, 8000.0, 0.3
+OMEGA = 1.875 ** 2 / L ** 2 * np.sqrt(E * H ** 2 / (12 * RHO * (1 - NU ** 2)))
+T_REF = 2 * np.pi / OMEGA
+STUDY = {'artificialStress': 0.5, 'conservativeSmoothing': 4.5}   # damping [%] (App. B)
+CLUMP = 0.5    # two particles closer than half the spacing: clumping
+
+
+def vibration(t, x):
+    """Period from the times between successive maxima (and minima), damping ratio from the decay
+    of the peak-to-peak heights of successive half cycles (log decrement per cycle delta,
+    zeta = delta / sqrt(4 pi^2 + delta^2)). Peak to peak, so a slowly drifting mean does not bias it;
+    extremes closer than 0.35 T of the formula are the higher modes' ripples and are skipped."""
+    from scipy.signal import find_peaks
+    gap = max(1, int(0.35 * T_REF / np.median(np.diff(t))))
+    hi, _ = find_peaks(x, distance=gap)
+    lo, _ = find_peaks(-x, distance=gap)
+    ext = sorted([(k, 1) for k in hi] + [(k, -1) for k in lo])
+    ext = [e for q, e in enumerate(ext) if q == 0 or e[1] != ext[q - 1][1]]  # alternate max/min
+    if len(ext) < 3:
+        return float('nan'), float('nan'), np.array([]), np.array([])
+    idx = np.array([k for k, _ in ext])
+    period = 2 * np.mean(np.diff(t[idx]))
+    heights = np.abs(np.diff(x[idx]))                  # peak to peak, one per half cycle
+    tm = 0.5 * (t[idx][1:] + t[idx][:-1])
+    slope = np.polyfit(np.arange(len(heights)), np.log(heights), 1)[0] if len(heights) >= 3 else float('nan')
+    delta = -2 * slope
+    zeta = delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    return period, zeta, tm, heights
+
+
+def min_spacing(dx):
+    """Smallest distance between two particles over every written time, in units of dx."""
+    from scipy.spatial import cKDTree
+    worst = np.inf
+    for _, name in sgfcase.times('.'):
+        x = sgfcase.read_cloud('.', name)['positions'][:, :2]
+        d, _ = cKDTree(x).query(x, k=2)
+        worst = min(worst, d[:, 1].min() / dx)
+    return worst
+
+
+def one(method, dx):
+    t, v = sgfcase.read_probe('postProcessing/tip/0/displacement')
+    x = v[:, 0, 0]
+    period, zeta, tm, heights = vibration(t, x)
+    spacing = min_spacing(dx)
+    wall = sgfcase.wall_time()
+    err = 100 * (period / T_REF - 1)
+    print('cantileverBeam %s dx %g m: %d particles' % (method, dx, len(sgfcase.read_cloud('.', '0')['positions'])))
+    print('  first-mode period %.4f s against %.4f s (beam formula): %+.1f %%' % (period, T_REF, err))
+    print('  damping ratio %.2f %% (study: %.1f %%; physical: 0)' % (100 * zeta, STUDY.get(method, float('nan'))))
+    print('  %d periods simulated; closest pair %.2f dx (clumping below %.1f dx): %s'
+          % (len(heights) // 2, spacing, CLUMP, 'none' if spacing > CLUMP else 'CLUMPING'))
+    print('  wall time %.0f s' % wall)
+    with open('validation/result.txt', 'w') as f:
+        f.write('%s %g %.6f %.3f %.4f %.3f %.1f\n' % (method, dx, period, err, 100 * zeta, spacing, wall))
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 3))
+    ax.plot(t, 100 * x, 'k-', lw=1, label='SPH tip (%s, dx %g m)' % (method, dx))
+    ax.plot(tm, 50 * heights, 'r--', lw=0.8, label='half peak-to-peak: damping %.2f %%' % (100 * zeta))
+    ax.set_xlabel('t [s]')
+    ax.set_ylabel('tip displacement u_x [cm]')
+    ax.set_title('period %.3f s (beam formula %.3f s, %+.1f %%)' % (period, T_REF, err))
+    ax.legend(fontsize=8, loc='lower left')
+    fig.tight_layout()
+    fig.savefig('validation/tip_%s.png' % method, dpi=120)
+    return spacing > CLUMP
+
+
+def summary(path):
+    rows = [l.split() for l in open(path) if l.strip()]
+    print('| method | dx [m] | period [s] | error | damping | study | closest pair | wall [s] |')
+    print('|---|---|---|---|---|---|---|---|')
+    series = []
+    for method, marker in (('artificialStress', 'o-'), ('conservativeSmoothing', 's-')):
+        r = [row for row in rows if row[0] == method]
+        for row in r:
+            print('| %s | %s | %.4f | %+.1f %% | %.2f %% | %.1f %% | %.2f dx | %.0f |'
+                  % (method, row[1], float(row[2]), float(row[3]), float(row[4]), STUDY[method], float(row[5]),
+                     float(row[6])))
+        if r:
+            series.append((method, marker, [float(row[6]) for row in r], [abs(float(row[3])) for row in r],
+                           [1000 * float(row[1]) for row in r]))
+    sgfcase.speed_error_plot(series, 'wall time [s] (2 threads)', '|period error| [%]',
+                             'cantileverBeam: speed against error', 'validation/speedError.png')
+
+
+if __name__ == '__main__':
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--method')
+    ap.add_argument('--dx', type=float)
+    ap.add_argument('--summary')
+    a = ap.parse_args()
+    if a.summary:
+        summary(a.summary)
+    else:
+        sys.exit(0 if one(a.method, a.dx) else 1)
