@@ -179,6 +179,28 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     }
     initialStress(d, opt.caseDir, s);
     buildWalls(d, s.dim, scale, c, s.materialDensity[0], s);
+    // walls made of lattice points by regions (action wall <name>): a container of any shape, a
+    // vane blade. They have no wall plane: normal and distance 0 (the solver's ghostParticles
+    // then needs slip noSlip and betaMax 1: the ghosts take the wall's velocity)
+    for (std::size_t k = 0; k < rr.wallNames.size(); ++k) {
+        if (std::find(s.wallNames.begin(), s.wallNames.end(), rr.wallNames[k]) != s.wallNames.end())
+            d.error("regions", "wall '" + rr.wallNames[k] + "' is made by a region and in walls { } too: use one");
+        const int id = static_cast<int>(s.wallNames.size());
+        s.wallNames.push_back(rr.wallNames[k]);
+        s.wallLayers.push_back(0);
+        long made = 0;
+        for (std::size_t p = 0; p < c.size(); ++p) {
+            if (rr.wall[p] != static_cast<int>(k)) continue;
+            s.walls.x.push_back(c.x[p]);
+            s.walls.wallId.push_back(id);
+            s.walls.normal.push_back(Vec3{});
+            s.walls.distance.push_back(0.0);
+            s.walls.mass.push_back(s.materialDensity[0] * c.volume[p]);
+            s.walls.U.push_back(Vec3{});
+            ++made;
+        }
+        s.notes.push_back("wall '" + rr.wallNames[k] + "': " + std::to_string(made) + " particles made from a region");
+    }
     return s;
 }
 

@@ -62,6 +62,8 @@ struct RegionResult {
     std::vector<char> keep;
     std::vector<int> material;  ///< index into materialNames (-1: the zone's)
     std::vector<Vec3> U;
+    std::vector<int> wall;      ///< index into wallNames for lattice points made wall particles (-1: none)
+    std::vector<std::string> wallNames;     ///< walls made by regions (action wall <name>), in order
     std::vector<std::string> materialNames; ///< materials named by regions, in order
     std::vector<long> count;                ///< particles selected per region
     std::vector<std::string> regionNames;   ///< "0 box", ...

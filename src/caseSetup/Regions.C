@@ -65,7 +65,7 @@ void parseEntries(const TokenList& t, std::size_t& i, Dictionary& out, const Dic
 }
 
 const std::vector<std::string> kShapes = {"box", "cylinder", "sphere", "polygon", "halfSpace"};
-const std::vector<std::string> kActions = {"delete", "material", "setFields"};
+const std::vector<std::string> kActions = {"delete", "material", "setFields", "wall"};
 
 struct Region {
     std::string shape, name;
@@ -205,7 +205,7 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     g.invert = r.getOrDefault<bool>("invert", false);
 
     if (!r.found("action"))
-        r.error("", "keyword 'action' is missing: valid actions: delete, material <name>, setFields");
+        r.error("", "keyword 'action' is missing: valid actions: delete, material <name>, setFields, wall <name>");
     const TokenList& at = r.stream("action");
     if (at.empty() || !at[0].isWord())
         failAt(r.keyPos("action"), "action", r.scope(), "expected delete, material <name> or setFields");
@@ -214,17 +214,19 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
         const std::string best = closestMatch(g.action, kActions);
         failAt(at[0].pos, "action", r.scope(),
                "unknown action '" + g.action + "'" + (best.empty() ? "." : "; did you mean '" + best + "'?") +
-                   " Valid actions: delete, material <name>, setFields (with fields { U (..); })");
+                   " Valid actions: delete, material <name>, setFields (with fields { U (..); }), wall <name>");
     }
-    if (g.action == "material") {
+    if (g.action == "material" || g.action == "wall") {
         if (at.size() != 2 || !(at[1].isWord() || at[1].kind == Token::Kind::string))
-            failAt(at[0].pos, "action", r.scope(), "expected 'material <name>', e.g. 'action material clay;'");
-        g.material = at[1].text;
+            failAt(at[0].pos, "action", r.scope(), "expected '" + g.action + " <name>', e.g. 'action " + g.action +
+                                                       (g.action == "wall" ? " blade;'" : " clay;'"));
+        g.material = at[1].text; // the material's or the wall's name
     } else if (at.size() != 1) {
         failAt(at[1].pos, "action", r.scope(), "'" + g.action + "' takes no argument, found '" + at[1].text + "'");
     }
     if (r.found("fields")) {
-        if (g.action == "delete") r.error("fields", "fields cannot be set on deleted particles (action delete)");
+        if (g.action == "delete" || g.action == "wall")
+            r.error("fields", "fields cannot be set on particles that action " + g.action + " takes out of the soil");
         const Dictionary& f = r.subDict("fields");
         f.checkKeywords({"U", "gradU", "origin"});
         if (f.found("U")) {
@@ -295,6 +297,7 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
     res.keep.assign(c.size(), 1);
     res.material.assign(c.size(), -1);
     res.U.assign(c.size(), Vec3{});
+    res.wall.assign(c.size(), -1);
     if (!d.found("regions")) return res;
 
     std::vector<Region> regions;
@@ -318,7 +321,12 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
 
     const double eps = 1e-6 * c.dx;
     for (const Region& g : regions) {
-        int mi = -1;
+        int mi = -1, wi = -1;
+        if (g.action == "wall") {
+            auto it = std::find(res.wallNames.begin(), res.wallNames.end(), g.material);
+            wi = static_cast<int>(it - res.wallNames.begin());
+            if (it == res.wallNames.end()) res.wallNames.push_back(g.material);
+        }
         if (g.action == "material") {
             auto it = std::find(res.materialNames.begin(), res.materialNames.end(), g.material);
             mi = static_cast<int>(it - res.materialNames.begin());
@@ -328,8 +336,9 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
         for (std::size_t p = 0; p < c.size(); ++p) {
             if (!res.keep[p] || g.inside(c.x[p], dim, eps) == g.invert) continue;
             ++n;
-            if (g.action == "delete") {
+            if (g.action == "delete" || g.action == "wall") {
                 res.keep[p] = 0;
+                if (g.action == "wall") res.wall[p] = wi;
                 continue;
             }
             if (mi >= 0) res.material[p] = mi;

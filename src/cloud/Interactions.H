@@ -41,7 +41,10 @@ struct WallPairParams {
     BoundaryKind kind = BoundaryKind::ghost;
     bool noSlip = true;
     double betaMax = 1.5;
-    Vec3 velocity;
+    Vec3 velocity;            ///< translation
+    bool rotates = false;     ///< rigid rotation omega about the axis through origin
+    bool planeless = false;   ///< particles without a wall plane (walls made from regions)
+    Vec3 omega, origin;
     double D = 0, r0 = 0;
     int p1 = 12, p2 = 4;
 };
@@ -205,7 +208,8 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                             const Vec3& n = (*in.wallNormal)[j - nSoilI];
                             const double dB = (*in.wallDistance)[j - nSoilI];
                             const double dA = rx * n.x + ry * n.y + rz * n.z - dB;
-                            const Vec3 vg = GhostParticles::ghostVelocity(a.vel(), w.velocity, n, dA, dB,
+                            // the wall particle's own velocity: the wall's, or omega x r on a rotating one
+                            const Vec3 vg = GhostParticles::ghostVelocity(a.vel(), b.vel(), n, dA, dB,
                                                                           w.betaMax, w.noSlip, in.dMin);
                             vjx = vg.x; vjy = vg.y; vjz = vg.z;
                             rhoj = a.rho; cj = a.c; vol = b.m / a.rho;

@@ -14,6 +14,14 @@
 namespace sgf {
 
 namespace {
+/// r rotated by |w| dt about the direction of w (Rodrigues).
+Vec3 rotate(const Vec3& r, const Vec3& w, double dt) {
+    const double wm = mag(w);
+    if (!(wm > 0)) return r;
+    const Vec3 k = (1.0 / wm) * w;
+    const double th = wm * dt, c = std::cos(th), s = std::sin(th);
+    return c * r + s * cross(k, r) + ((1 - c) * dot(k, r)) * k;
+}
 double now() {
     using namespace std::chrono;
     return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -37,9 +45,10 @@ const std::vector<T>& require(const std::vector<T>* p, std::size_t n, const std:
 SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom,
                    const CloudData& soil, const CloudData* walls)
     : name_(name), geom_(geom) {
-    props.checkKeywords({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
+    props.checkKeywordsAllowingVariables({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
                          "artificialViscosity", "gravity", "neighbourSkin", "forceCourant",
-                         "materials", "boundaries", "tensileInstability", "kernelGradientCorrection"});
+                         "materials", "boundaries", "tensileInstability", "kernelGradientCorrection",
+                         "surfaceLoads"});
     if (geom_.dim != 2 && geom_.dim != 3) throw InputError("dimension must be 2 or 3");
     if (!(geom_.spacing > 0)) throw InputError("particle spacing must be positive");
     const double ratio = props.getOrDefault<double>("smoothingLengthRatio", 1.2);
@@ -112,6 +121,7 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     for (auto& kv : f_.tensorState)
         if (auto* s = soil.findSymmTensor(kv.first)) kv.second = require(s, n, kv.first);
     setupBoundaries(props, walls);
+    if (props.found("surfaceLoads")) surfaceLoads_ = SurfaceLoads(props.subDict("surfaceLoads"), f_, geom_.spacing, geom_.dim);
     rebuildMembers();
     rebuildGuard();
 }
@@ -120,7 +130,8 @@ void SphCloud::rebuildGuard() {
     // ghost walls only: a repulsive wall keeps particles out by its own force
     std::vector<char> skip(walls_.size(), 0);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-        skip[w] = wallRemoved_[w] || wallParams_[w].kind != BoundaryKind::ghost;
+        skip[w] = wallRemoved_[w] || wallParams_[w].kind != BoundaryKind::ghost || wallParams_[w].rotates ||
+                  wallParams_[w].planeless; // the guard knows planes only
     guard_.build(f_.x, f_.nSoil, wallNormal_, wallDistance_, f_.material,
                  static_cast<int>(walls_.size()), skip);
     for (std::size_t w = 0; w < walls_.size(); ++w) guard_.setVelocity(static_cast<int>(w), wallParams_[w].velocity);
@@ -156,6 +167,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         p.kind = model->kind();
         if (auto* g = dynamic_cast<GhostParticles*>(model.get())) {
             p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); p.velocity = g->velocity(); hasGhost_ = true;
+            p.rotates = g->rotates(); p.omega = g->angularVelocity(); p.origin = g->rotationOrigin();
         } else if (auto* r = dynamic_cast<Repulsive*>(model.get())) {
             p.D = r->D(); p.r0 = r->r0(); p.p1 = r->p1(); p.p2 = r->p2(); hasRepulsive_ = true;
         }
@@ -187,11 +199,21 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
                 throw InputError("wall particle " + std::to_string(k) + " has wallId " +
                                  std::to_string(wid[k]) + " outside the wall list");
             const std::size_t i = f_.append(walls->positions[k], wm[k], 0.0, static_cast<int>(wid[k]), -1 - static_cast<long>(k));
-            f_.v[i] = wallParams_[wid[k]].velocity; // a wall particle moves with its wall
+            const WallPairParams& wp = wallParams_[wid[k]]; // a wall particle moves with its wall
+            f_.v[i] = wp.velocity + (wp.rotates ? cross(wp.omega, walls->positions[k] - wp.origin) : Vec3{});
             wallNormal_.push_back(wn[k]);
             wallDistance_.push_back(wd[k]);
         }
         f_.nWall = nw;
+        // walls made from regions have no plane (normal 0): their ghosts take the wall's velocity
+        for (std::size_t k = 0; k < nw; ++k)
+            if (mag2(wn[k]) == 0) wallParams_[wid[k]].planeless = true;
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            const WallPairParams& p = wallParams_[w];
+            if (p.planeless && p.kind == BoundaryKind::ghost && (!p.noSlip || p.betaMax != 1.0))
+                b.subDict(geom_.wallNames[w]).error("slip", "wall '" + geom_.wallNames[w] + "' was made from a region "
+                    "(it has no wall plane): use 'slip noSlip; betaMax 1;' (its ghosts take the wall's velocity)");
+        }
         if (auto* ids = walls->findLabel("origId"))
             for (std::size_t k = 0; k < nw; ++k) f_.origId[f_.nSoil + k] = (*ids)[k];
     }
@@ -330,6 +352,7 @@ void SphCloud::computeRatesAhead(double dt) {
         if (geom_.dim == 3) packState(pack3_, dt);
         else packState(pack2_, dt);
         dispatchInteractions();
+        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
     }
     if (dt > 0) unpredictStress();
     if (++evaluationsSinceBalance_ >= 16) rebalance(true); // follow the measured thread times
@@ -493,9 +516,17 @@ void SphCloud::drift(double dt) {
     // walls first (prescribed motion), so the soil is kept out of where they are now
     for (std::size_t k = 0; k < f_.nWall; ++k) {
         const std::size_t i = f_.nSoil + k;
-        const Vec3& vw = wallParams_[f_.material[i]].velocity;
-        f_.x[i] += dt * vw;
-        f_.v[i] = vw;
+        const WallPairParams& w = wallParams_[f_.material[i]];
+        if (w.rotates) { // rigid rotation about the axis through `origin` by |omega| dt (Rodrigues)
+            const Vec3 r = f_.x[i] - w.origin;
+            const Vec3 r1 = rotate(r, w.omega, dt);
+            f_.x[i] = w.origin + r1 + dt * w.velocity;
+            f_.v[i] = w.velocity + cross(w.omega, r1);
+            wallNormal_[k] = rotate(wallNormal_[k], w.omega, dt);
+        } else {
+            f_.x[i] += dt * w.velocity;
+            f_.v[i] = w.velocity;
+        }
     }
     for (std::size_t w = 0; w < wallParams_.size(); ++w)
         if (mag2(wallParams_[w].velocity) > 0) guard_.translate(static_cast<int>(w), dt * wallParams_[w].velocity);
@@ -525,6 +556,18 @@ void SphCloud::restoreState() {
     std::copy(v0_.begin(), v0_.end(), f_.v.begin());
     std::copy(rho0_.begin(), rho0_.end(), f_.rho.begin());
     restoreStress(saved0_);
+}
+
+void SphCloud::setWallTime(double t) {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        auto* g = dynamic_cast<const GhostParticles*>(walls_[w].get());
+        if (!g || !g->timeDependent()) continue;
+        wallParams_[w].velocity = g->velocityAt(t);
+        guard_.setVelocity(static_cast<int>(w), wallParams_[w].velocity);
+        if (wallParams_[w].rotates) continue; // drift sets omega x r + velocity
+        for (std::size_t k = 0; k < f_.nWall; ++k)
+            if (f_.material[f_.nSoil + k] == static_cast<int>(w)) f_.v[f_.nSoil + k] = wallParams_[w].velocity;
+    }
 }
 
 void SphCloud::evolve(double dt) {
@@ -568,8 +611,9 @@ SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
     const long wallBegin = nSoil, wallEnd = nSoil + static_cast<long>(f_.nWall);
     for (long j = wallBegin; j < wallEnd; ++j)
         if (f_.material[j] == wallId) { ++load.nParticles; load.centroid += f_.x[j]; }
-    if (load.nParticles == 0 || nl_.nCentres() != f_.nSoil) return load;
+    if (load.nParticles == 0) return load;
     load.centroid = (1.0 / static_cast<double>(load.nParticles)) * load.centroid;
+    if (nl_.nCentres() != f_.nSoil) return load; // no neighbour lists yet: no load
     const WallPairParams& w = wallParams_[wallId];
     const KernelTable& F = kernel_->table();
     const auto& off = nl_.offsets();

@@ -21,6 +21,7 @@ Usage (constant/cloudProperties)
     kernelGradientCorrection yes;  // strain rate and spin exact for linear fields (Bonet & Lok 1999); default no
 \*---------------------------------------------------------------------------*/
 #include "cloud/Interactions.H"
+#include "cloud/SurfaceLoads.H"
 #include "core/dictionary/Dictionary.H"
 #include "io/CloudData.H"
 #include "particles/NeighbourList.H"
@@ -61,6 +62,8 @@ public:
     // ---- time stepping ----
     /// Remove walls whose time has come; returns the names removed.
     std::vector<std::string> removeWalls(double time);
+    /// Set the walls' velocities of the coming step from their histories (t: the step's middle).
+    void setWallTime(double t);
     /// One step of the selected integrator.
     void evolve(double dt);
     /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); `limiter` says which.
@@ -112,6 +115,8 @@ public:
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }
+    /// The surface loads, a line each (for the banner).
+    std::vector<std::string> surfaceLoadNotes() const { return surfaceLoads_.describe(); }
     /// One-line description of the compiled loop variant (for the banner).
     std::string loopVariant() const;
 
@@ -146,6 +151,7 @@ private:
     KernelTable artificialStressF_;  ///< (W(r)/W(dx))^n against r^2
     std::vector<SymmTensor> R_;      ///< artificial stress per particle
     long nTensile_ = 0;              ///< particles with a tensile principal stress (last evaluation)
+    SurfaceLoads surfaceLoads_;
     std::vector<Material> materials_;
     std::vector<double> soundSpeed_; ///< per material
     std::vector<std::unique_ptr<BoundaryModel>> walls_;      ///< per wall id

@@ -5,15 +5,10 @@
 # clumping (no two particles closer than half the spacing at any written time).
 set -u
 . "$(dirname "$0")/caseTools.bash"
-c=$(scratchCase cantileverBeam)
-trap 'rm -rf "$c"' EXIT
-cd "$c" || exit 1
-rm -rf runs
+tutorialCase cantileverBeam
 echo "dx 0.02;" > system/resolution
 setEntry system/controlDict endTime 0.8
-mkdir -p validation
-setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
-sphGeoFoam > log.sphGeoFoam 2>&1 || { tail -20 log.sphGeoFoam; exit 1; }
+runCase
 /usr/bin/python3 validation/validate.py --method artificialStress --dx 0.02 || exit 1
 read -r method dx period err zeta spacing wall < validation/result.txt
 /usr/bin/python3 - "$err" "$zeta" <<'END'

@@ -52,3 +52,14 @@ sameFields() {  # sameFields A B TIME FIELD...: the soil fields of TIME are byte
     done
     [ $fail = 0 ] || exit 1
 }
+tutorialCase() {  # tutorialCase TUTORIAL: cd into a scratch copy (removed on exit) without its runs/, validation/ ready
+    c=$(scratchCase "$1")
+    trap 'rm -rf "$c"' EXIT
+    cd "$c" || exit 1
+    rm -rf runs
+    mkdir -p validation
+}
+runCase() {  # runCase: setParticles and sphGeoFoam in the current case; on failure show the log's end
+    setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
+    sphGeoFoam > log.sphGeoFoam 2>&1 || { tail -20 log.sphGeoFoam; exit 1; }
+}

@@ -97,6 +97,7 @@ int run(int argc, char** argv) {
     FunctionObjectContext ctx{caseDir, runTime.startTimeName(), &cloud};
     const bool fo = !args.found("noFunctionObjects");
     FunctionObjectList functions(fo ? runTime.controlDict().findDict("functions") : nullptr, ctx);
+    for (const auto& line : cloud.surfaceLoadNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     if (functions.size()) {
         std::cout << "Function objects:";
         for (const auto& n : functions.names()) std::cout << ' ' << n;
@@ -129,6 +130,7 @@ int run(int argc, char** argv) {
         if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
             std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " ("
                       << limiter << " limit); consider adjustTimeStep yes\n";
+        cloud.setWallTime(runTime.value() + 0.5 * dt); // prescribed wall motion at the step's middle
         cloud.evolve(dt);
         runTime.increment();
         ++steps;

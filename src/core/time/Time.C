@@ -63,7 +63,7 @@ void Time::read() {
     controlDict_ = Dictionary::fromFile(controlDictPath());
     controlDictStamp_ = fs::last_write_time(controlDictPath());
     const Dictionary& d = controlDict_;
-    d.checkKeywords({"FoamFile", "application", "startFrom", "startTime", "stopAt", "endTime",
+    d.checkKeywordsAllowingVariables({"FoamFile", "application", "startFrom", "startTime", "stopAt", "endTime",
                      "deltaT", "writeControl", "writeInterval", "purgeWrite", "writeFormat",
                      "writePrecision", "writeCompression", "timeFormat", "timePrecision",
                      "runTimeModifiable", "adjustTimeStep", "maxCo", "maxDeltaT", "functions",

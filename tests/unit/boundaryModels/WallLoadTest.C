@@ -58,6 +58,7 @@ TEST(WallLoad, UniformPressureOnAGhostFloor) {
         EXPECT_NEAR(load.force.x, 0.0, 1e-9 * p * L) << slip;
         EXPECT_NEAR(load.torque.z, -p * L * L / 2, 0.03 * p * L * L / 2) << slip;
         EXPECT_EQ(load.nParticles, 3 * (nx + 6));
+        EXPECT_NEAR(load.centroid.y, -1.5 * dx, 1e-12);
     }
 }
 
@@ -80,4 +81,45 @@ TEST(WallLoad, VaneStrengthFormula) {
     // ends: side Su (pi d h) d/2, each end Su 2 pi (d/2)^3 / 3
     const double side = Su * M_PI * d * h * d / 2, ends = 2 * Su * 2 * M_PI * std::pow(d / 2, 3) / 3;
     EXPECT_NEAR(vaneStrength(side + ends, d, h), Su, 1e-12 * Su);
+}
+
+TEST(SurfaceLoad, PressureOnTheTopRowPushesDownWithPTimesTheWidth) {
+    // 10 x 4 particles, no stress: the rates are the load alone
+    const double dx = 0.01, p = 2e3;
+    CloudGeometry g;
+    g.dim = 2; g.spacing = dx; g.materialNames = {"m"};
+    CloudData soil;
+    soil.name = "soil";
+    std::vector<double> m, rho;
+    std::vector<long> mat, ids;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 10; ++i) {
+            soil.positions.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0});
+            m.push_back(1000 * dx * dx); rho.push_back(1000); mat.push_back(0); ids.push_back(j * 10 + i);
+        }
+    soil.scalarFields = {{"mass", m}, {"rho", rho}};
+    soil.labelFields = {{"material", mat}, {"origId", ids}};
+    const auto props = Dictionary::fromString(
+        "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
+        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "surfaceLoads { top { type pressure; p 2e3; normal (0 1 0); min (-1 0.03 -1); max (1 1 1); } }");
+    SphCloud c("soil", props, g, soil, nullptr);
+    c.computeRates();
+    double Fy = 0, Fx = 0;
+    int loaded = 0;
+    for (std::size_t i = 0; i < c.fields().nSoil; ++i) {
+        Fy += c.fields().m[i] * c.fields().dvdt[i].y;
+        Fx += c.fields().m[i] * c.fields().dvdt[i].x;
+        loaded += c.fields().dvdt[i].y < 0;
+    }
+    EXPECT_EQ(loaded, 10);
+    EXPECT_NEAR(Fy, -p * 10 * dx, 1e-9 * p * dx);
+    EXPECT_NEAR(Fx, 0.0, 1e-12);
+    ASSERT_EQ(c.surfaceLoadNotes().size(), 1u);
+    // a box that holds no particle is an error naming the load
+    const auto empty = Dictionary::fromString(
+        "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
+        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "surfaceLoads { top { type pressure; p 2e3; normal (0 1 0); min (5 5 5); max (6 6 6); } }");
+    EXPECT_THROW(SphCloud("soil", empty, g, soil, nullptr), InputError);
 }

@@ -18,18 +18,28 @@ Description
 Usage
     floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
     piston { type ghostParticles; slip noSlip; velocity (0 -0.01 0); }   // a wall that moves
+    footing                                                                // a velocity history:
+    {                                                                      // piecewise linear,
+        type ghostParticles;                                               // held beyond the ends
+        velocity table ((0 (0 0 0)) (0.1 (0 -0.02 0)) (10 (0 -0.02 0)));
+    }
 
     | keyword  | meaning                          | default |
     | slip     | noSlip or freeSlip               | noSlip  |
     | betaMax  | cap of beta (Zhu et al.)         | 1.5     |
     | removeAt | time at which the wall vanishes  | never   |
-    | velocity | translation velocity of the wall [m/s]; its particles move with it and
-    |          | the ghosts' no-slip velocity is taken from it     | (0 0 0) |
+    | rotation | { origin (x y z); axis (ax ay az); omega w; } rigid rotation at w rad/s
+    |          | about the axis through origin (a vane blade): each particle moves on
+    |          | its circle and its ghosts take its velocity omega x r   | none    |
+    | velocity | translation velocity of the wall [m/s], a vector or `table ((t (vx vy vz)) ...)`;
+    |          | its particles move with it and the ghosts' no-slip velocity is
+    |          | taken from it                                      | (0 0 0) |
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
 
 #include <algorithm>
+#include <vector>
 
 namespace sgf {
 
@@ -39,8 +49,16 @@ public:
     BoundaryKind kind() const override { return BoundaryKind::ghost; }
     bool noSlip() const { return noSlip_; }
     double betaMax() const { return betaMax_; }
-    /// Translation velocity of the wall (zero for a fixed wall).
+    /// Translation velocity of the wall at the start (zero for a fixed wall).
     const Vec3& velocity() const { return velocity_; }
+    /// Translation velocity at time t (the table's, linear between its points).
+    Vec3 velocityAt(double t) const;
+    /// True when the velocity changes with time (a table).
+    bool timeDependent() const { return times_.size() > 1; }
+    /// Rigid rotation (omega == 0: none): angular velocity vector and a point on the axis.
+    bool rotates() const { return omega_ != 0.0; }
+    Vec3 angularVelocity() const { return omega_ * axis_; }
+    const Vec3& rotationOrigin() const { return origin_; }
 
     /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
     static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA,
@@ -52,9 +70,14 @@ public:
     }
 
 private:
+    void readTable(const Dictionary& d, const TokenList& t);
     bool noSlip_;
     double betaMax_;
     Vec3 velocity_;
+    double omega_ = 0;          ///< rotation rate [rad/s]
+    Vec3 axis_{0, 0, 1}, origin_;
+    std::vector<double> times_; ///< velocity table
+    std::vector<Vec3> values_;
 };
 
 } // namespace sgf

@@ -42,7 +42,7 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
                     if (w.kind != BoundaryKind::ghost) continue; // a repulsive wall only pushes
                     const Vec3& n = (*in.wallNormal)[j - wallBegin];
                     const double dB = (*in.wallDistance)[j - wallBegin];
-                    const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], w.velocity, n, dot(r, n) - dB, dB,
+                    const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], f.v[j], n, dot(r, n) - dB, dB,
                                                                   w.betaMax, w.noSlip, in.dMin);
                     dv += (f.m[j] / f.rho[i] * W(r2)) * (vg - f.v[i]);
                     continue;

@@ -1,0 +1,11 @@
+#!/bin/bash
+# The stripFooting tutorial at dx = 12.2 cm (2 160 particles): a weightless phi = 0 clay under a
+# rigid rough footing pushed down with a velocity history; the footing pressure from the
+# wallLoads function object at 5 cm of settlement within 10 % of Prandtl's (2 + pi) c (its
+# validation decides; measured -2.1 %).
+set -u
+. "$(dirname "$0")/caseTools.bash"
+tutorialCase stripFooting
+sed -i 's/^settlement .*/settlement   0.06;/' constant/loading
+runCase
+/usr/bin/python3 validation/validate.py --run coarse

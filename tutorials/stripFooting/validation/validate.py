@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""stripFooting validation: pressure against settlement of a rigid rough strip footing.
+
+Reference (cases.md B.5): a weightless phi = 0 soil on a deep stratum fails under the Prandtl
+limit pressure q = (2 + pi) c (c = 69 kPa: 354.7 kPa). The study's curves (Figs. 4-5 ... 4-10):
+the perfectly plastic curve does not depend on the spacing, the rate-independent softening one
+does, and the viscoplastic one again does not.
+  ./validate.py --run NAME               one run: validation/result.txt, validation/pressure.png
+  ./validate.py --summary FILE [--rates]  the runs in FILE: table and validation/<plot>.png
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+import sgfcase  # noqa: E402
+
+C = 69e3
+Q_PRANDTL = (2 + np.pi) * C
+S_LIMIT = 0.05      # the limit pressure is read at 5 cm of settlement (the mechanism has formed)
+TOL = 10.0          # % : the coarse run's check
+
+
+def curve(path='postProcessing/footing/0/wallLoads.dat'):
+    d = sgfcase.read_dat(path)
+    return -d[:, 8], d[:, 10]          # settlement (footing moves down), pressure
+
+
+def one(name):
+    s, q = curve()
+    qlim = np.interp(S_LIMIT, s, q)
+    err = 100 * (qlim / Q_PRANDTL - 1)
+    wall = sgfcase.wall_time()
+    print('stripFooting %s: %d particles' % (name, len(sgfcase.read_cloud('.', '0')['positions'])))
+    print('  pressure at %.0f cm settlement %.1f kPa; (2 + pi) c = %.1f kPa: %+.1f %%' %
+          (100 * S_LIMIT, qlim / 1e3, Q_PRANDTL / 1e3, err))
+    print('  at the end (%.1f cm) %.1f kPa; wall time %.0f s' % (100 * s[-1], q[-1] / 1e3, wall))
+    with open('validation/result.txt', 'w') as f:
+        f.write('%s %.4f %.3f %.2f\n' % (name, qlim, err, wall))
+    np.savetxt('validation/curve.txt', np.c_[s, q], header='settlement[m] pressure[Pa]')
+    return abs(err) < TOL
+
+
+def summary(path, label):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = [l.split() for l in open(path) if l.strip()]
+    print('| run | peak q (at settlement) | q at %.0f cm | vs (2+pi)c | wall time |' % (100 * S_LIMIT))
+    print('|---|---|---|---|---|')
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name, q, err, wall in rows:
+        c = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
+        k = int(np.argmax(c[:, 1]))
+        print('| %s | %.1f kPa (%.2f cm) | %.1f kPa | %+.1f %% | %.0f s |'
+              % (name, c[k, 1] / 1e3, 100 * c[k, 0], float(q) / 1e3, float(err), float(wall)))
+        ax.plot(100 * c[:, 0], c[:, 1] / 1e3, label=name)
+    ax.axhline(Q_PRANDTL / 1e3, color='k', ls='--', lw=0.8, label='(2 + pi) c = %.0f kPa' % (Q_PRANDTL / 1e3))
+    ax.set_xlabel('settlement [cm]')
+    ax.set_ylabel('footing pressure [kPa]')
+    ax.set_title('stripFooting: %s' % label)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    png = 'validation/%s.png' % label.replace(' ', '_')
+    fig.savefig(png, dpi=120)
+    print('wrote', png)
+    if label == 'spacing':
+        series = []
+        for model, marker in (('perfect', 'o-'), ('softening', 's-'), ('viscoplastic', '^-')):
+            r = [row for row in rows if row[0].startswith(model + '-')]
+            if r:
+                dxs = [1000 * float(row[0].split('-dx')[1].split('-')[0]) for row in r]
+                series.append((model, marker, [float(row[3]) for row in r], [abs(float(row[2])) for row in r], dxs))
+        sgfcase.speed_error_plot(series, 'wall time [s] (2 threads)', '|q(5 cm) / (2+pi)c - 1| [%]',
+                                 'stripFooting: speed against error', 'validation/speedError.png')
+
+
+if __name__ == '__main__':
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--run')
+    ap.add_argument('--summary')
+    ap.add_argument('--label', default='spacing')
+    a = ap.parse_args()
+    if a.summary:
+        summary(a.summary, a.label)
+    else:
+        sys.exit(0 if one(a.run) else 1)

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""vaneShear validation: undrained strength from the torque on the blade against peripheral
+displacement, the peak strength against the rotation rate, the yielded band.
+
+Reference (cases.md B.6; the study's 3.5.1, Figs. 3-6, 3-8, 3-11; Wartman 1999, 2005):
+  peak Su = 5.02 kPa at 0.4 rad/s (the case calibrates its peak cohesion on it);
+  peak Su rising with the rate over about 3.8 ... 5.2 kPa for 0.1 ... 1 rad/s (Fig. 3-8);
+  the yielded zone a thin band at the blade circumference (Fig. 3-6b);
+  1, 0.5 and 0.2 cm spacings give nearly the same curve (Fig. 3-11).
+  ./validate.py --run NAME --omega W      one run: validation/result.txt, validation/curve.txt
+  ./validate.py --summary FILE --label L  table and validation/<L>.png
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+import sgfcase  # noqa: E402
+
+D_BLADE, H_BLADE, Z_BLADE = 0.025, 0.05, 0.03
+SU_PEAK_04 = 5.02e3
+STUDY_RATE = {0.1: 3.8e3, 1.0: 5.2e3}   # the ends of Fig. 3-8's range [Pa]
+
+
+def one(name, omega):
+    d = sgfcase.read_dat('postProcessing/vane/0/wallLoads.dat')
+    t, su = d[:, 0], d[:, 10]
+    periph = omega * t * D_BLADE / 2                    # peripheral displacement of the blade edge
+    k = int(np.argmax(su))
+    times = sgfcase.times('.')
+    c = sgfcase.read_cloud('.', times[-1][1])
+    x0 = c['positions'] - c['displacement']
+    mid = np.abs(x0[:, 2] - (Z_BLADE + H_BLADE / 2)) < H_BLADE / 2
+    r = np.hypot(x0[:, 0], x0[:, 1])
+    # the band: the radius within which 80 % of the plastic strain at blade height lies
+    e = np.where(mid, c['epsilonP'], 0.0)
+    o = np.argsort(r)
+    cum = np.cumsum(e[o])
+    r_out = r[o][np.searchsorted(cum, 0.8 * cum[-1])] if cum[-1] > 0 else float('nan')
+    wall = sgfcase.wall_time()
+    print('vaneShear %s: %d particles, %.2f rad/s' % (name, len(x0), omega))
+    print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa)'
+          % (su[k] / 1e3, 100 * periph[k]))
+    print('  Su at the end (%.1f cm) %.2f kPa; 80 %% of the plastic strain within r = %.2f cm (blade radius %.2f cm)'
+          % (100 * periph[-1], su[-1] / 1e3, 100 * r_out, 100 * D_BLADE / 2))
+    print('  wall time %.0f s' % wall)
+    with open('validation/result.txt', 'w') as f:
+        f.write('%s %g %.2f %.5f %.2f %.5f %.1f\n' % (name, omega, su[k], periph[k], su[-1], r_out, wall))
+    np.savetxt('validation/curve.txt', np.c_[periph, su], header='peripheral_displacement[m] Su[Pa]')
+    return True
+
+
+def summary(path, label):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = [l.split() for l in open(path) if l.strip()]
+    print('| run | rate | peak Su | at | Su at the end | 80 % of epsilonP within r | wall time |')
+    print('|---|---|---|---|---|---|---|')
+    fig, axs = plt.subplots(1, 2 if label == 'rates' else 1, figsize=(10 if label == 'rates' else 6, 4))
+    ax = axs[0] if label == 'rates' else axs
+    for name, om, pk, pkd, end, rout, wall in rows:
+        print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f cm | %.0f s |'
+              % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, 100 * float(rout), float(wall)))
+        cv = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
+        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=name)
+    ax.axhline(SU_PEAK_04 / 1e3, color='k', ls='--', lw=0.8, label='Wartman peak at 0.4 rad/s')
+    ax.set_xlabel('peripheral displacement [cm]')
+    ax.set_ylabel('Su [kPa]')
+    ax.legend(fontsize=7)
+    if label == 'rates':
+        om = np.array([float(r[1]) for r in rows])
+        pk = np.array([float(r[2]) for r in rows])
+        axs[1].semilogx(om, pk / 1e3, 'o-', label='SPH (peak Su)')
+        axs[1].semilogx(list(STUDY_RATE), [v / 1e3 for v in STUDY_RATE.values()], 'k--', label="the study's range (Fig. 3-8)")
+        axs[1].plot([0.4], [SU_PEAK_04 / 1e3], 'k*', ms=10, label='Wartman 0.4 rad/s')
+        axs[1].set_xlabel('rotation rate [rad/s]')
+        axs[1].set_ylabel('peak Su [kPa]')
+        axs[1].legend(fontsize=7)
+    fig.suptitle('vaneShear: %s' % label)
+    fig.tight_layout()
+    png = 'validation/%s.png' % label
+    fig.savefig(png, dpi=120)
+    print('wrote', png)
+
+
+if __name__ == '__main__':
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--run')
+    ap.add_argument('--omega', type=float, default=0.4)
+    ap.add_argument('--summary')
+    ap.add_argument('--label', default='spacing')
+    a = ap.parse_args()
+    if a.summary:
+        summary(a.summary, a.label)
+    else:
+        sys.exit(0 if one(a.run, a.omega) else 1)
