@@ -167,7 +167,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         p.kind = model->kind();
         if (auto* g = dynamic_cast<GhostParticles*>(model.get())) {
             p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); p.velocity = g->velocity(); hasGhost_ = true;
-            p.rotates = g->rotates(); p.omega = g->angularVelocity(); p.origin = g->rotationOrigin();
+            p.rotates = g->rotates(); p.omega = g->angularVelocityAt(0.0); p.origin = g->rotationOrigin();
         } else if (auto* r = dynamic_cast<Repulsive*>(model.get())) {
             p.D = r->D(); p.r0 = r->r0(); p.p1 = r->p1(); p.p2 = r->p2(); hasRepulsive_ = true;
         }
@@ -561,6 +561,15 @@ void SphCloud::restoreState() {
 void SphCloud::setWallTime(double t) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         auto* g = dynamic_cast<const GhostParticles*>(walls_[w].get());
+        if (g && g->rampsRotation()) {
+            // omega of this step; the particles' velocities follow, so a restart sees what the
+            // uninterrupted run saw
+            const WallPairParams& p = wallParams_[w];
+            wallParams_[w].omega = g->angularVelocityAt(t);
+            for (std::size_t k = 0; k < f_.nWall; ++k)
+                if (f_.material[f_.nSoil + k] == static_cast<int>(w))
+                    f_.v[f_.nSoil + k] = p.velocity + cross(p.omega, f_.x[f_.nSoil + k] - p.origin);
+        }
         if (!g || !g->timeDependent()) continue;
         wallParams_[w].velocity = g->velocityAt(t);
         guard_.setVelocity(static_cast<int>(w), wallParams_[w].velocity);

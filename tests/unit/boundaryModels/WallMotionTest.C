@@ -126,3 +126,14 @@ TEST(WallMotion, RegionWallsNeedNoSlipAndBetaOne) {
         EXPECT_NE(std::string(e.what()).find("betaMax 1"), std::string::npos) << e.what();
     }
 }
+
+TEST(WallMotion, RotationRampsUpOverRampTime) {
+    const GhostParticles g(Dictionary::fromString(
+                               "type ghostParticles; slip noSlip; betaMax 1; "
+                               "rotation { origin (0 0 0); axis (0 0 1); omega 0.4; rampTime 0.5; }"),
+                           "blade", 0.01);
+    EXPECT_TRUE(g.rampsRotation());
+    EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.0).z, 0.0);
+    EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.25).z, 0.2);
+    EXPECT_DOUBLE_EQ(g.angularVelocityAt(3.0).z, 0.4);
+}

@@ -24,10 +24,19 @@ SU_PEAK_04 = 5.02e3
 STUDY_RATE = {0.1: 3.8e3, 1.0: 5.2e3}   # the ends of Fig. 3-8's range [Pa]
 
 
+def ramp_time(path='constant/loading'):
+    import re
+    m = re.search(r'^rampTime\s+([-+0-9.eE]+)\s*;', open(path).read(), re.M) if os.path.exists(path) else None
+    return float(m.group(1)) if m else 0.0
+
+
 def one(name, omega):
     d = sgfcase.read_dat('postProcessing/vane/0/wallLoads.dat')
     t, su = d[:, 0], d[:, 10]
-    periph = omega * t * D_BLADE / 2                    # peripheral displacement of the blade edge
+    tr = ramp_time()
+    # blade rotation: omega reached linearly over rampTime, then held
+    theta = omega * (np.where(t < tr, t * t / (2 * tr), t - tr / 2) if tr > 0 else t)
+    periph = theta * D_BLADE / 2                        # peripheral displacement of the blade edge
     k = int(np.argmax(su))
     times = sgfcase.times('.')
     c = sgfcase.read_cloud('.', times[-1][1])

@@ -9,7 +9,9 @@ GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, dou
     d.checkKeywords({"type", "slip", "betaMax", "removeAt", "velocity", "rotation"});
     if (d.found("rotation")) {
         const Dictionary& r = d.subDict("rotation");
-        r.checkKeywords({"origin", "axis", "omega"});
+        r.checkKeywords({"origin", "axis", "omega", "rampTime"});
+        rampTime_ = r.getOrDefault<double>("rampTime", 0.0);
+        if (rampTime_ < 0) r.error("rampTime", "expected a ramp time >= 0 [s]");
         origin_ = r.getOrDefault<Vec3>("origin", Vec3{});
         axis_ = r.get<Vec3>("axis");
         if (!(mag(axis_) > 0)) r.error("axis", "the rotation axis is zero");

@@ -28,9 +28,10 @@ Usage
     | slip     | noSlip or freeSlip               | noSlip  |
     | betaMax  | cap of beta (Zhu et al.)         | 1.5     |
     | removeAt | time at which the wall vanishes  | never   |
-    | rotation | { origin (x y z); axis (ax ay az); omega w; } rigid rotation at w rad/s
-    |          | about the axis through origin (a vane blade): each particle moves on
-    |          | its circle and its ghosts take its velocity omega x r   | none    |
+    | rotation | { origin (x y z); axis (ax ay az); omega w; rampTime tr; } rigid rotation
+    |          | at w rad/s about the axis through origin (a vane blade), reached linearly
+    |          | over tr s (default 0: at once); each particle moves on its circle and
+    |          | its ghosts take its velocity omega x r                   | none    |
     | velocity | translation velocity of the wall [m/s], a vector or `table ((t (vx vy vz)) ...)`;
     |          | its particles move with it and the ghosts' no-slip velocity is
     |          | taken from it                                      | (0 0 0) |
@@ -58,6 +59,12 @@ public:
     /// Rigid rotation (omega == 0: none): angular velocity vector and a point on the axis.
     bool rotates() const { return omega_ != 0.0; }
     Vec3 angularVelocity() const { return omega_ * axis_; }
+    /// Angular velocity at time t (ramped over rampTime).
+    Vec3 angularVelocityAt(double t) const {
+        const double f = rampTime_ > 0 ? std::clamp(t / rampTime_, 0.0, 1.0) : 1.0;
+        return (f * omega_) * axis_;
+    }
+    bool rampsRotation() const { return rampTime_ > 0; }
     const Vec3& rotationOrigin() const { return origin_; }
 
     /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
@@ -75,6 +82,7 @@ private:
     double betaMax_;
     Vec3 velocity_;
     double omega_ = 0;          ///< rotation rate [rad/s]
+    double rampTime_ = 0;       ///< time to reach omega_ [s]
     Vec3 axis_{0, 0, 1}, origin_;
     std::vector<double> times_; ///< velocity table
     std::vector<Vec3> values_;
