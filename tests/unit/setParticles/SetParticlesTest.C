@@ -240,3 +240,28 @@ TEST(SetParticlesWalls, ThreeDimensionalFloor) {
         EXPECT_NEAR(s.walls.mass[i], 2000 * 1e-3, 1e-12);
     }
 }
+
+TEST(SetParticlesRegions, LinearVelocityFieldAndWallsFromRegions) {
+    // column2D: convertToMeters 0.001, 200 x 100 mm at 2 mm
+    const ParticleSetup s = build(column2D(
+        "regions\n(\n"
+        "    box { min (-1 -1 -1); max (300 300 1); action setFields;\n"
+        "          fields { U (0.5 0 0); gradU (0 0 0  2 0 0  0 0 0); origin (0 10 0); } }\n"   // U_x = 0.5 + 2 (y - 0.01)
+        "    box { min (0 0 0); max (10 100 0); action wall post; }\n"                          // 5 columns become a wall
+        ");\n"));
+    EXPECT_EQ(s.soil.size(), 5000u - 250u);
+    for (std::size_t i = 0; i < s.soil.size(); ++i)
+        EXPECT_NEAR(s.soil.U[i].x, 0.5 + 2.0 * (s.soil.x[i].y - 0.01), 1e-12);
+    ASSERT_EQ(s.wallNames.back(), "post");
+    long post = 0;
+    for (std::size_t k = 0; k < s.walls.size(); ++k)
+        if (s.wallNames[s.walls.wallId[k]] == "post") {
+            ++post;
+            EXPECT_LT(s.walls.x[k].x, 0.0100001);
+            EXPECT_EQ(mag(s.walls.normal[k]), 0.0); // no wall plane
+        }
+    EXPECT_EQ(post, 250);
+    // a 2-D gradient with out-of-plane components is an error naming gradU
+    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action setFields;"
+                               " fields { gradU (0 0 1  0 0 0  0 0 0); } } );\n")).find("gradU"), std::string::npos);
+}
