@@ -38,9 +38,11 @@ bool listFamily(const std::string& family) {
     else if (family == "artificialViscosity") names = ArtificialViscosity::Registry::names();
     else if (family == "functionObject") names = FunctionObject::Registry::names();
     else if (family == "softening") names = SofteningLaw::Registry::names();
+    else if (family == "tensileInstability") names = TensileInstability::Registry::names();
     else {
         std::cerr << "-list: unknown family '" << family
-                  << "'. Valid: kernel constitutive softening boundary integrator artificialViscosity functionObject\n";
+                  << "'. Valid: kernel constitutive softening tensileInstability boundary integrator artificialViscosity "
+                     "functionObject\n";
         return false;
     }
     for (const auto& n : names) std::cout << n << '\n';

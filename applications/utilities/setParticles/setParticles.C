@@ -48,6 +48,9 @@ Usage
         sphere    { centre (..); radius 5; action setFields; fields { U (1 0 0); } }
         polygon   { points ((0 0) (10 0) (0 10)); zMin 0; zMax 1; action delete; }
         halfSpace { point (..); normal (..); action delete; invert no; }
+        cylinder  { p1 (..); p2 (..); radius 5; invert yes; action wall container; }  // lattice points
+                                                                // become wall particles (no plane:
+                                                                // ghostParticles noSlip, betaMax 1)
         box       { min (..); max (..); action setFields;       // a linear field:
                     fields { U (0 0 0); gradU (0 2 0 0 0 0 0 0 0); origin (0 0 0); } }
     );                                                          // U + (x - origin).gradU

@@ -37,8 +37,9 @@ class ParticleProbes : public FunctionObject {
 public:
     ParticleProbes(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
-        d.checkKeywords({"type", "executeInterval", "enabled", "executeControl", "writeControl", "writeInterval",
-                         "libs", "fields", "probeLocations"});
+        auto keys = commonKeywords();
+        keys.insert(keys.end(), {"fields", "probeLocations"});
+        d.checkKeywords(keys);
         const auto& f = ctx.cloud->fields();
         const auto locations = d.get<std::vector<Vec3>>("probeLocations");
         if (locations.empty()) d.error("probeLocations", "expected at least one point");

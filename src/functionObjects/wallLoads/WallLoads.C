@@ -45,8 +45,9 @@ class WallLoads : public FunctionObject {
 public:
     WallLoads(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
-        d.checkKeywords({"type", "executeInterval", "enabled", "executeControl", "writeControl", "writeInterval",
-                         "libs", "walls", "origin", "multiplier", "direction", "area", "axis", "vane"});
+        auto keys = commonKeywords();
+        keys.insert(keys.end(), {"walls", "origin", "multiplier", "direction", "area", "axis", "vane"});
+        d.checkKeywords(keys);
         const SphCloud& c = *ctx.cloud;
         for (const auto& w : d.get<std::vector<std::string>>("walls")) {
             const int id = c.wallIndex(w);

@@ -56,6 +56,7 @@ public:
     const KernelTable& table() const;
     /// W against r^2, for the terms that need the kernel value (built on first use).
     const KernelTable& valueTable() const;
+    static constexpr int kTableSize = 8192; ///< samples in r^2
     /// g(r) tabulated against r^2 on [0, cutoff^2], zero at the cut-off.
     KernelTable tabulate(const std::function<double(double r)>& g) const;
 

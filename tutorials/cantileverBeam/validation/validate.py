@@ -8,6 +8,7 @@ Reference (cases.md B.4; study App. B, Eq. B-3; Gray, Monaghan & Swift 2001):
   smoothing (the physical answer is zero).
   ./validate.py --method M --dx DX      one run: validation/result.txt and validation/tip_<M>.png
   ./validate.py --summary FILE          the runs listed in FILE: table and validation/speedError.png
+  ./validate.py --timoshenko            the first-mode period of a Timoshenko beam of this plate
 """
 import argparse
 import os
@@ -23,6 +24,25 @@ OMEGA = 1.875 ** 2 / L ** 2 * np.sqrt(E * H ** 2 / (12 * RHO * (1 - NU ** 2)))
 T_REF = 2 * np.pi / OMEGA
 STUDY = {'artificialStress': 0.5, 'conservativeSmoothing': 4.5}   # damping [%] (App. B)
 CLUMP = 0.5    # two particles closer than half the spacing: clumping
+
+
+def timoshenko_period(n=400, kappa=5.0 / 6.0):
+    """First-mode period of the plate as a Timoshenko beam (shear and rotary inertia), plane strain
+    E' = E/(1 - nu^2): linear elements with reduced (one-point) shear integration, clamped at y = 0."""
+    from scipy.linalg import eigh
+    Ep, G, A, I, le = E / (1 - NU ** 2), E / (2 * (1 + NU)), H, H ** 3 / 12, L / n
+    K = np.zeros((2 * n + 2, 2 * n + 2))
+    M = np.zeros_like(K)
+    kb = Ep * I / le * np.array([[0, 0, 0, 0], [0, 1, 0, -1], [0, 0, 0, 0], [0, -1, 0, 1]])
+    b = np.array([-1 / le, -0.5, 1 / le, -0.5])            # shear strain w' - theta at the centre
+    ks = kappa * G * A * le * np.outer(b, b)
+    me = RHO * le / 6 * np.array([[2 * A, 0, A, 0], [0, 2 * I, 0, I], [A, 0, 2 * A, 0], [0, I, 0, 2 * I]])
+    for e in range(n):
+        q = slice(2 * e, 2 * e + 4)
+        K[q, q] += kb + ks
+        M[q, q] += me
+    w2 = eigh(K[2:, 2:], M[2:, 2:], eigvals_only=True, subset_by_index=[0, 0])[0]
+    return 2 * np.pi / np.sqrt(w2)
 
 
 def vibration(t, x):
@@ -112,8 +132,13 @@ if __name__ == '__main__':
     ap.add_argument('--method')
     ap.add_argument('--dx', type=float)
     ap.add_argument('--summary')
+    ap.add_argument('--timoshenko', action='store_true')
     a = ap.parse_args()
-    if a.summary:
+    if a.timoshenko:
+        T = timoshenko_period()
+        print('first-mode period: Euler-Bernoulli (Eq. B-3) %.4f s, Timoshenko %.4f s (%+.1f %%)'
+              % (T_REF, T, 100 * (T / T_REF - 1)))
+    elif a.summary:
         summary(a.summary)
     else:
         sys.exit(0 if one(a.method, a.dx) else 1)

@@ -54,11 +54,14 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
             dv_[i] = alpha_ * dv;
             drho_[i] = alpha_ * dr;
         }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nSoil; ++i) {
-        f.v[i] += dv_[i];
-        f.rho[i] += drho_[i];
-    }
+    // applied once every increment is known (the sums read the neighbours' old values),
+    // each thread on its own range as everywhere else
+#pragma omp parallel num_threads(T)
+    for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads())
+        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
+            f.v[i] += dv_[i];
+            f.rho[i] += drho_[i];
+        }
 }
 
 SGF_REGISTER(TensileInstability, ConservativeSmoothing, "conservativeSmoothing")
