@@ -1,6 +1,7 @@
 #include "cloud/SphCloud.H"
 #include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
+#include "submodels/boundaryModels/periodic/Periodic.H"
 #include "submodels/boundaryModels/symmetryPlane/SymmetryPlane.H"
 #include "submodels/tensileInstability/artificialStress/ArtificialStress.H"
 #include "submodels/tensileInstability/conservativeSmoothing/ConservativeSmoothing.H"
@@ -161,7 +162,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         if (!b.isDict(wname))
             b.error("", "no boundary model for wall '" + wname + "' (made by setParticles)");
         auto model = BoundaryModel::New(b.subDict(wname), wname, geom_.spacing);
-        if (model->kind() == BoundaryKind::symmetry)
+        if (model->kind() == BoundaryKind::symmetry || model->kind() == BoundaryKind::periodic)
             b.error(wname, "wall '" + wname + "' has particles: use ghostParticles or repulsive");
         WallPairParams p;
         p.kind = model->kind();
@@ -181,11 +182,20 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
             continue;
         if (!b.isDict(key)) b.error(key, "expected a sub-dictionary for boundary '" + key + "'");
         auto model = BoundaryModel::New(b.subDict(key), key, geom_.spacing);
-        if (model->kind() != BoundaryKind::symmetry)
+        if (model->kind() != BoundaryKind::symmetry && model->kind() != BoundaryKind::periodic)
             b.error(key, "boundary '" + key + "' is not a wall made by setParticles (walls: " +
                              [&] { std::string s; for (auto& w : geom_.wallNames) s += w + " "; return s; }() +
-                             "); only symmetryPlane needs no particles");
-        symmetry_.push_back(std::move(model));
+                             "); only symmetryPlane and periodic need no particles");
+        if (auto* p = dynamic_cast<const Periodic*>(model.get())) {
+            const double reach = kernel_->cutoff() + skin_;
+            if (p->period() < 2 * reach)
+                b.subDict(key).error("period", "period " + std::to_string(p->period()) +
+                                                   " m is shorter than twice the kernel reach (2 x " +
+                                                   std::to_string(reach) + " m): make the box wider");
+            periodic_.push_back(p);
+        }
+        for (const auto& t : model->imageTransforms()) imageTransforms_.push_back(t);
+        imageBoundaries_.push_back(std::move(model));
     }
     // wall particles
     if (walls && walls->size() > 0) {
@@ -299,19 +309,18 @@ std::vector<std::string> SphCloud::removeWalls(double time) {
 }
 
 void SphCloud::rebuildImages() {
-    // drop the old images, then mirror soil (and earlier images) near each plane
+    // drop the old images, then copy soil (and earlier images) near each plane
     f_.resize(f_.nSoil + f_.nWall);
     const double reach = kernel_->cutoff() + skin_;
-    for (const auto& sp : symmetry_) {
-        const auto& plane = static_cast<const SymmetryPlane&>(*sp);
+    for (std::size_t t = 0; t < imageTransforms_.size(); ++t) {
+        const ImageTransform& T = imageTransforms_[t];
         const std::size_t nNow = f_.size();
         for (std::size_t s = 0; s < nNow; ++s) {
-            if (s >= f_.nSoil && s < f_.nSoil + f_.nWall) continue; // walls are not mirrored
-            const double d = plane.distance(f_.x[s]);
-            if (d < 0 || d > reach) continue;
-            const std::size_t i = f_.append(plane.reflectPoint(f_.x[s]), f_.m[s], f_.rho[s], f_.material[s], f_.origId[s]);
+            if (s >= f_.nSoil && s < f_.nSoil + f_.nWall) continue; // walls are not copied
+            if (!T.selects(f_.x[s], reach)) continue;
+            const std::size_t i = f_.append(T.mapPoint(f_.x[s]), f_.m[s], f_.rho[s], f_.material[s], f_.origId[s]);
             f_.imageSource[i] = static_cast<int>(s);
-            f_.imagePlane[i] = static_cast<int>(&sp - &symmetry_[0]);
+            f_.imagePlane[i] = static_cast<int>(t);
         }
     }
 }
@@ -320,17 +329,28 @@ void SphCloud::refreshImages() {
     const std::size_t b = f_.nSoil + f_.nWall;
     for (std::size_t i = b; i < f_.size(); ++i) { // in order: images of images follow their sources
         const int s = f_.imageSource[i];
-        const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
-        f_.x[i] = plane.reflectPoint(f_.x[s]);
-        f_.v[i] = plane.reflectVector(f_.v[s]);
-        f_.sigma[i] = plane.reflectTensor(f_.sigma[s]);
+        const ImageTransform& T = imageTransforms_[f_.imagePlane[i]];
+        f_.x[i] = T.mapPoint(f_.x[s]);
+        f_.v[i] = T.mapVector(f_.v[s]);
+        f_.sigma[i] = T.mapTensor(f_.sigma[s]);
         f_.rho[i] = f_.rho[s];
     }
+}
+
+void SphCloud::wrapPeriodic() {
+    // back into the periodic box by whole periods; the start position moves along, so the
+    // displacement x - x0 stays continuous
+    for (const Periodic* p : periodic_)
+        for (std::size_t i = 0; i < f_.nSoil; ++i) {
+            const Vec3 s = p->wrap(f_.x[i]);
+            if (s.x != 0 || s.y != 0 || s.z != 0) f_.x0[i] += s;
+        }
 }
 
 void SphCloud::ensureNeighbours() {
     Stopwatch sw(times_.neighbour);
     if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
+        if (!periodic_.empty()) wrapPeriodic();
         rebuildImages();
         nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
         costPrefix_ = pairCostPrefix(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall));
@@ -386,10 +406,8 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         });
         nTensile_ = 0;
         for (long k : tensile) nTensile_ += k;
-        for (std::size_t i = nReal; i < f_.size(); ++i) {
-            const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
-            R_[i] = plane.reflectTensor(R_[f_.imageSource[i]]);
-        }
+        for (std::size_t i = nReal; i < f_.size(); ++i)
+            R_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(R_[f_.imageSource[i]]);
     }
     for (long i = nSoil; i < nReal; ++i) { // walls: the soil particle supplies the rest
         PackedParticle<D>& p = pack[i];
@@ -400,12 +418,12 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
     }
     for (std::size_t i = nReal; i < f_.size(); ++i) { // in order: images of images follow their sources
         const PackedParticle<D>& s = pack[f_.imageSource[i]];
-        const auto& plane = static_cast<const SymmetryPlane&>(*symmetry_[f_.imagePlane[i]]);
+        const ImageTransform& T = imageTransforms_[f_.imagePlane[i]];
         PackedParticle<D>& p = pack[i];
         p = s;
         p.setPos(f_.x[i]);
-        p.setVel(plane.reflectVector(s.vel()));
-        p.setP(plane.reflectTensor(s.P()));
+        p.setVel(T.mapVector(s.vel()));
+        p.setP(T.mapTensor(s.P()));
     }
 }
 
@@ -448,7 +466,8 @@ std::string SphCloud::loopVariant() const {
     std::ostringstream s;
     s << geom_.dim << "-D, viscosity " << (viscosity_->active() ? "on" : "off") << ", ghost walls "
       << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off")
-      << ", symmetry planes " << symmetry_.size() << ", tensile instability " << tensile_->describe()
+      << ", symmetry planes " << (imageBoundaries_.size() - periodic_.size()) << ", periodic "
+      << periodic_.size() << ", tensile instability " << tensile_->describe()
       << ", kernel gradient correction " << (kernelCorrection_ ? "on" : "off");
     return s.str();
 }
@@ -466,6 +485,27 @@ void SphCloud::kick(double dt) {
 void SphCloud::updateStress(double dt) {
     Stopwatch sw(times_.constitutive);
     updateStressNoTimer(dt);
+}
+
+void SphCloud::keepMidpointStress() {
+    Stopwatch sw(times_.constitutive);
+    sigmaRotated_.assign(f_.sigma.begin(), f_.sigma.begin() + f_.nSoil);
+}
+
+void SphCloud::updateStressSplit(double dt, bool midpoint) {
+    // Eq. 3-58 / 3-59d: the models see the strain rate only (spin zero), the rotation follows
+    Stopwatch sw(times_.constitutive);
+    const long n = static_cast<long>(f_.nSoil);
+    if (!midpoint) sigmaRotated_.assign(f_.sigma.begin(), f_.sigma.begin() + n);
+    spinKept_.assign(f_.spin.begin(), f_.spin.begin() + n);
+    std::fill(f_.spin.begin(), f_.spin.begin() + n, Vec3{});
+    updateStressNoTimer(dt);
+    forSoilRanges([&](int, long b, long e) {
+        for (long i = b; i < e; ++i) {
+            f_.spin[i] = spinKept_[i];
+            f_.sigma[i] += jaumannIncrement(sigmaRotated_[i], spinKept_[i], dt);
+        }
+    });
 }
 
 void SphCloud::updateStressNoTimer(double dt) {

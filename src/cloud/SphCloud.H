@@ -40,6 +40,8 @@ Usage (constant/cloudProperties)
 
 namespace sgf {
 
+class Periodic;
+
 /// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
 struct CloudGeometry {
     int dim = 2;
@@ -79,6 +81,8 @@ public:
     void drift(double dt) override;
     void saveState() override;
     void restoreState() override;
+    void keepMidpointStress() override;
+    void updateStressSplit(double dt, bool midpoint) override;
 
     /// True when the rate fields hold an evaluation (computed, or read with a restart state).
     bool ratesValid() const { return ratesValid_; }
@@ -150,12 +154,17 @@ private:
     std::unique_ptr<TensileInstability> tensile_;
     KernelTable artificialStressF_;  ///< (W(r)/W(dx))^n against r^2
     std::vector<SymmTensor> R_;      ///< artificial stress per particle
+    std::vector<SymmTensor> sigmaRotated_; ///< stress the split rotation term uses (Eq. 3-58, 3-59d)
+    std::vector<Vec3> spinKept_;
     long nTensile_ = 0;              ///< particles with a tensile principal stress (last evaluation)
     SurfaceLoads surfaceLoads_;
     std::vector<Material> materials_;
     std::vector<double> soundSpeed_; ///< per material
     std::vector<std::unique_ptr<BoundaryModel>> walls_;      ///< per wall id
-    std::vector<std::unique_ptr<BoundaryModel>> symmetry_;   ///< symmetry planes
+    std::vector<std::unique_ptr<BoundaryModel>> imageBoundaries_; ///< symmetry planes, periodic pairs
+    std::vector<ImageTransform> imageTransforms_;  ///< theirs, in order (f_.imagePlane indexes it)
+    std::vector<const Periodic*> periodic_;
+    void wrapPeriodic();
     std::vector<WallPairParams> wallParams_;
     std::vector<char> wallRemoved_;
     std::vector<Vec3> wallNormal_;   ///< per wall particle

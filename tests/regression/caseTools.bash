@@ -12,7 +12,7 @@ scratchCase() {  # scratchCase TUTORIAL -> prints a fresh copy's path
     local d
     d=$(mktemp -d /tmp/sgf-test.XXXXXX)
     cp -r "$SGF_SOURCE_DIR/tutorials/$1/." "$d/"
-    (cd "$d" && rm -rf [0-9]* postProcessing log.* constant/polyMesh)
+    (cd "$d" && rm -rf [0-9]* postProcessing log.* constant/polyMesh runs cases)
     echo "$d"
 }
 setEntry() {  # setEntry FILE KEY VALUE  (top-level "key value;" line)

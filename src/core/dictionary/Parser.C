@@ -474,8 +474,9 @@ private:
             }
             if (const char* v = std::getenv(name.c_str())) r += v;
             else if (name == "FOAM_CASE") {
-                const fs::path caseDir = fs::path(topFile_).parent_path().parent_path();
-                r += caseDir.empty() ? "." : caseDir.string();
+                // absolute, as OpenFOAM's: the name is not taken relative to the including file
+                const fs::path caseDir = fs::absolute(fs::path(topFile_)).parent_path().parent_path();
+                r += caseDir.lexically_normal().string();
             } else fail(at.pos, "undefined environment variable '$" + name + "' in #include file name '" + s + "'");
             i = j;
         }

@@ -3,7 +3,8 @@
 Description
     Boundary-model family. A wall is a named set of wall particles made by
     setParticles (lagrangian/walls, tagged by wallId) or, for a symmetry plane,
-    a plane with no particles. Each entry of `boundaries` in cloudProperties
+    a boundary with no particles that makes images of the soil (symmetryPlane,
+    periodic; ImageTransform.H). Each entry of `boundaries` in cloudProperties
     picks the model of one wall by name; any wall may be removed at a given
     time (the gate of a column: `removeAt 0.2;`).
     The pair formulas are inline here so the solver's one interaction loop,
@@ -16,17 +17,21 @@ Usage
         gate  { type ghostParticles; slip freeSlip; removeAt 0.0; }
         left  { type repulsive; D 10; r0 0.002; p1 12; p2 4; }
         mid   { type symmetryPlane; point (0 0 0); normal (1 0 0); }
+        sides { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }
     }
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
+#include "core/primitives/Vec3.H"
 #include "core/selection/Registry.H"
+#include "submodels/boundaryModels/ImageTransform.H"
 
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace sgf {
 
-enum class BoundaryKind { ghost, repulsive, symmetry };
+enum class BoundaryKind { ghost, repulsive, symmetry, periodic };
 
 class BoundaryModel {
 public:
@@ -41,8 +46,12 @@ public:
     const std::string& name() const { return name_; }
     /// Time at which the wall's particles are deleted (infinity: never).
     double removeAt() const { return removeAt_; }
+    /// For boundaries without particles: how they make images (applied in this order).
+    virtual std::vector<ImageTransform> imageTransforms() const { return {}; }
 
 protected:
+    /// The `normal` entry made unit length (an error naming it when it is zero).
+    static Vec3 unitNormal(const Dictionary& d);
     std::string name_;
     double removeAt_;
 };

@@ -11,7 +11,13 @@ Description
     predicted from n-1/2 to n with the previous rates (sigma through the constitutive
     model). One rate evaluation per step.
     predictorCorrector (Eq. 3-57…3-59, midpoint): rates at n give the state at
-    n+1/2; rates at n+1/2 advance n -> n+1. Two evaluations per step.
+    n+1/2; rates at n+1/2 advance n -> n+1. Two evaluations per step. The stress
+    is split as the study does: the return mapping sees the strain increment
+    only, and the Jaumann rotation is added explicitly after it,
+        sigma^{n+1/2} = sigma~(sigma^n, dt/2 D^n) + dt/2 (W^n sigma^n - sigma^n W^n)          (3-58)
+        sigma^{n+1}   = sigma~(sigma^n, dt D^{n+1/2})
+                        + dt (W^{n+1/2} sigma^{n+1/2} - sigma^{n+1/2} W^{n+1/2})          (3-59d)
+    so the rotation is second order (the predicted half-step stress is rotated).
 
 Usage
     integrator { type leapFrog; }      // or predictorCorrector
@@ -33,6 +39,13 @@ public:
     virtual void drift(double dt) = 0;        ///< x += v dt (soil and moving walls)
     virtual void saveState() = 0;             ///< remember v, rho, sigma, model state
     virtual void restoreState() = 0;          ///< back to the saved v, rho, sigma, model state (not x)
+    /// Keep the current stress as the half-step stress of Eq. 3-59d (before restoreState).
+    virtual void keepMidpointStress() {}
+    /// Constitutive update over dt with the rotation split off (Eq. 3-58, 3-59d): the model
+    /// sees the strain rate only, then dt (W sigma - sigma W) is added with the current spin and
+    /// the stress before the update, or the kept half-step stress when `midpoint`. Systems
+    /// without the split fall back to updateStress.
+    virtual void updateStressSplit(double dt, bool midpoint) { (void)midpoint; updateStress(dt); }
     /// Rates at the state predicted dt ahead with the last rates (v, rho, sigma advanced, model
     /// state and positions unchanged), leaving the state itself as it was. Systems that can,
     /// fold the prediction into the evaluation; this default goes through the state.

@@ -9,6 +9,7 @@ Reference (cases.md B.4; study App. B, Eq. B-3; Gray, Monaghan & Swift 2001):
   ./validate.py --method M --dx DX      one run: validation/result.txt and validation/tip_<M>.png
   ./validate.py --summary FILE          the runs listed in FILE: table and validation/speedError.png
   ./validate.py --timoshenko            the first-mode period of a Timoshenko beam of this plate
+                                        and of the plate as a 2-D continuum (finite elements)
 """
 import argparse
 import os
@@ -43,6 +44,50 @@ def timoshenko_period(n=400, kappa=5.0 / 6.0):
         M[q, q] += me
     w2 = eigh(K[2:, 2:], M[2:, 2:], eigvals_only=True, subset_by_index=[0, 0])[0]
     return 2 * np.pi / np.sqrt(w2)
+
+
+def continuum_period(nx=8, ny=40):
+    """First-mode period of the plate as a 2-D plane-strain continuum (the problem SPH solves):
+    nine-node Lagrange elements, 3x3 Gauss points, nx x ny elements, every node at y = 0 fixed
+    (a perfect clamp). 0.1955, 0.1959 and 0.1960 s on 2x10, 4x20 and 8x40 elements."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as sla
+    Nx, Ny = 2 * nx + 1, 2 * ny + 1
+    X, Y = np.meshgrid(np.linspace(0, H, Nx), np.linspace(0, L, Ny), indexing='ij')
+    D = E / ((1 + NU) * (1 - 2 * NU)) * np.array([[1 - NU, NU, 0], [NU, 1 - NU, 0], [0, 0, (1 - 2 * NU) / 2]])
+    gp, gw = np.array([-np.sqrt(0.6), 0, np.sqrt(0.6)]), np.array([5, 8, 5]) / 9
+    shape = lambda s: (np.array([s * (s - 1) / 2, 1 - s * s, s * (s + 1) / 2]), np.array([s - 0.5, -2 * s, s + 0.5]))
+    rows, cols, kv, mv = [], [], [], []
+    for ei in range(nx):
+        for ej in range(ny):
+            nodes = [(2 * ei + a) * Ny + 2 * ej + b for a in range(3) for b in range(3)]
+            xe, ye = X.flat[nodes], Y.flat[nodes]
+            Ke, Me = np.zeros((18, 18)), np.zeros((18, 18))
+            for p, wp in zip(gp, gw):
+                for q, wq in zip(gp, gw):
+                    Na, dNa = shape(p)
+                    Nb, dNb = shape(q)
+                    N, dNp, dNq = np.outer(Na, Nb).ravel(), np.outer(dNa, Nb).ravel(), np.outer(Na, dNb).ravel()
+                    J = np.array([[dNp @ xe, dNp @ ye], [dNq @ xe, dNq @ ye]])
+                    dN = np.linalg.solve(J, np.vstack([dNp, dNq]))
+                    B = np.zeros((3, 18))
+                    B[0, 0::2], B[1, 1::2], B[2, 0::2], B[2, 1::2] = dN[0], dN[1], dN[1], dN[0]
+                    Nm = np.zeros((2, 18))
+                    Nm[0, 0::2], Nm[1, 1::2] = N, N
+                    w = np.linalg.det(J) * wp * wq
+                    Ke += B.T @ D @ B * w
+                    Me += RHO * Nm.T @ Nm * w
+            dofs = np.array([[2 * n, 2 * n + 1] for n in nodes]).ravel()
+            rows.append(np.repeat(dofs, 18)); cols.append(np.tile(dofs, 18))
+            kv.append(Ke.ravel()); mv.append(Me.ravel())
+    n = 2 * Nx * Ny
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    K = sp.csr_matrix((np.concatenate(kv), (r, c)), shape=(n, n))
+    M = sp.csr_matrix((np.concatenate(mv), (r, c)), shape=(n, n))
+    fixed = {2 * i * Ny + k for i in range(Nx) for k in (0, 1)}
+    free = np.array([d for d in range(n) if d not in fixed])
+    w2 = sla.eigsh(K[free][:, free], k=1, M=M[free][:, free], sigma=0, which='LM', return_eigenvectors=False)
+    return 2 * np.pi / np.sqrt(w2[0])
 
 
 def vibration(t, x):
@@ -136,8 +181,10 @@ if __name__ == '__main__':
     a = ap.parse_args()
     if a.timoshenko:
         T = timoshenko_period()
-        print('first-mode period: Euler-Bernoulli (Eq. B-3) %.4f s, Timoshenko %.4f s (%+.1f %%)'
-              % (T_REF, T, 100 * (T / T_REF - 1)))
+        Tc = continuum_period()
+        print('first-mode period: Euler-Bernoulli (Eq. B-3) %.4f s, Timoshenko %.4f s (%+.1f %%), '
+              '2-D plane-strain continuum (FE, clamped) %.4f s (%+.1f %%)'
+              % (T_REF, T, 100 * (T / T_REF - 1), Tc, 100 * (Tc / T_REF - 1)))
     elif a.summary:
         summary(a.summary)
     else:

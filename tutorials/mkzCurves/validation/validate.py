@@ -19,7 +19,7 @@ A_MKZ, B_MKZ = 1.1, 0.65
 
 
 def settings():
-    txt = open('system/soilElementTestDict').read()
+    txt = open('system/clay').read()
     num = lambda k: float(re.search(r'\b%s\s+([0-9.eE+-]+)' % k, txt).group(1))
     K, nu, c = num('K'), num('nu'), num('c')
     return 3 * K * (1 - 2 * nu) / (2 * (1 + nu)), c

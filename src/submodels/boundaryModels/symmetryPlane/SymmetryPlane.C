@@ -6,13 +6,16 @@ SymmetryPlane::SymmetryPlane(const Dictionary& d, const std::string& name, doubl
     : BoundaryModel(d, name) {
     d.checkKeywords({"type", "point", "normal", "removeAt"});
     p_ = d.get<Vec3>("point");
-    n_ = d.get<Vec3>("normal");
-    const double l = mag(n_);
-    if (!(l > 0)) d.error("normal", "normal must be non-zero");
-    n_ *= 1.0 / l;
+    n_ = unitNormal(d);
 }
 
 SymmTensor SymmetryPlane::reflectTensor(const SymmTensor& s) const { return mirror(s, n_); }
+
+std::vector<ImageTransform> SymmetryPlane::imageTransforms() const {
+    ImageTransform t;
+    t.point = p_; t.normal = n_; t.reflect = true;
+    return {t};
+}
 
 SGF_REGISTER(BoundaryModel, SymmetryPlane, "symmetryPlane")
 

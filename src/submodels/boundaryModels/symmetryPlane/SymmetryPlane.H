@@ -31,6 +31,7 @@ public:
     Vec3 reflectVector(const Vec3& v) const { return v - (2.0 * dot(v, n_)) * n_; }
     /// R s R with R = I - 2 n n.
     SymmTensor reflectTensor(const SymmTensor& s) const;
+    std::vector<ImageTransform> imageTransforms() const override;
 
 private:
     Vec3 p_, n_;

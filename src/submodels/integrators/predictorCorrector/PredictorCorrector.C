@@ -11,11 +11,12 @@ public:
         s.computeRates();      // rates at n
         s.drift(0.5 * dt);     // x^{n+1/2} = x^n + dt/2 v^n
         s.kick(0.5 * dt);      // v, rho at n+1/2
-        s.updateStress(0.5 * dt);
+        s.updateStressSplit(0.5 * dt, false);  // Eq. 3-58
         s.computeRates();      // rates at n+1/2
+        s.keepMidpointStress();
         s.restoreState();      // v, rho, sigma back to n
         s.kick(dt);            // n -> n+1 with the mid-point rates
-        s.updateStress(dt);
+        s.updateStressSplit(dt, true);         // Eq. 3-59d: the half-step stress is rotated
         s.drift(0.5 * dt);     // x^{n+1} = x^{n+1/2} + dt/2 v^{n+1} (trapezoidal in v)
     }
     int evaluationsPerStep() const override { return 2; }

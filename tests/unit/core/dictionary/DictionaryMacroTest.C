@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 using sgf::Dictionary;
 using sgfTest::dictData;
@@ -197,6 +200,22 @@ TEST(DictionaryInclude, EnvironmentVariablesInFileNames) {
     const auto e = Dictionary::fromString("#include \"$FOAM_CASE/valid/include/moreDefaults\"\n",
                                           dictData("valid/top"));
     EXPECT_FALSE(e.get<bool>("dilatant"));
+    // a case's constant/ dictionary including $FOAM_CASE/system/..., read by a relative name from
+    // the case folder (as the solver does): the name is absolute, not relative to constant/
+    {
+        namespace fs = std::filesystem;
+        const fs::path dir = fs::temp_directory_path() / ("sgfFoamCase" + std::to_string(::getpid()));
+        fs::create_directories(dir / "constant");
+        fs::create_directories(dir / "system");
+        std::ofstream(dir / "system" / "shared") << "width 0.04;\n";
+        std::ofstream(dir / "constant" / "props") << "#include \"$FOAM_CASE/system/shared\"\nP $width;\n";
+        const fs::path here = fs::current_path();
+        fs::current_path(dir);
+        const auto f = Dictionary::fromFile("constant/props");
+        fs::current_path(here);
+        fs::remove_all(dir);
+        EXPECT_DOUBLE_EQ(f.get<double>("P"), 0.04);
+    }
     EXPECT_HAS(parseError("#include \"$SGF_NO_SUCH_VARIABLE/x\"\n"),
                "t:1: undefined environment variable '$SGF_NO_SUCH_VARIABLE' in #include file name");
 }
