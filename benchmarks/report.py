@@ -46,6 +46,9 @@ print('|---|---|---|')
 base = R.get(('terms2D-elastic-noViscosity', 2))
 for v, label in [('elastic-noViscosity', 'linearElastic, no artificial viscosity'),
                  ('elastic', 'linearElastic, Monaghan viscosity'),
+                 ('elastic-artificialStress', 'linearElastic, viscosity, artificial stress (eps 0.3, n 4)'),
+                 ('elastic-conservativeSmoothing', 'linearElastic, viscosity, conservative smoothing (0.05)'),
+                 ('elastic-gradientCorrection', 'linearElastic, viscosity, kernel gradient correction'),
                  ('druckerPrager-noViscosity', 'druckerPrager, no artificial viscosity'),
                  ('druckerPrager', 'druckerPrager, Monaghan viscosity'),
                  ('viscoplasticSoftening', 'viscoplasticDruckerPrager + linear softening, viscosity'),

@@ -5,12 +5,14 @@ material-point driver (soilElementTest) on the same clay.
     ./simpleShear.py runs/sph-dx0.005            one spacing: its amplitudes g*/
     ./simpleShear.py --sweep runs/sph-dx*        several spacings: speed against error
 
-Each run records the top plate with a wallLoads function object: tau = the plate's force on the
-soil along x per width (the `pressure` column), gamma = Ux / H. The loop is the last cycle, from
+Each run records the top plate with a wallLoads function object, gamma = Ux / H, and the
+particles' shear stress at three heights (particleProbes `stress`): tau is their mean. The G/Gmax
+from the plate's force per width (the `pressure` column) is reported beside it: the ghost wall's
+traction sum is about 0.9 % low on this lattice (README). The loop is the last cycle, from
 the time of the last but `cycles` maximum of the sine (t = T/4 + (cycles - 1) T) to the end,
 measured as soilElementTest measures its own: G_sec = (tau(+ga) - tau(-ga)) / (2 ga) and
 xi = A_loop / (2 pi tau_a ga). Compared with postProcessing/soilElementTest/0/modulusDamping.dat:
-agreement within 3 % on G/Gmax and within 3 % (or 0.1 point of damping) on xi, or exit 1.
+agreement within 1 % on G/Gmax and within 2 % (or 0.1 point of damping) on xi, or exit 1.
 Writes validation/sph_result.txt (or sph_sweep.txt) and validation/simpleShear.png."""
 import glob
 import os
@@ -22,7 +24,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
 import sgfcase  # noqa: E402
 
-TOL_G, TOL_XI, TOL_XI_ABS = 3.0, 3.0, 0.1e-2
+TOL_G, TOL_XI, TOL_XI_ABS = 1.0, 2.0, 0.1e-2
 
 
 def value(text, key):
@@ -41,12 +43,21 @@ def loop(case):
     t0 = T / 4 + (cycles - 1) * T
     m = t >= t0 - 1e-9
     t, g, tau = t[m], g[m], tau[m]
+    # the particles' own stress (mean of the probes) at the same times
+    tp, sp = sgfcase.read_probe(os.path.join(case, 'postProcessing', 'stress', '0', 'sigma'))
+    tauP = np.interp(t, tp, sp[:, :, 1].mean(axis=1))
+    n = len(sgfcase.read_cloud(case, '0')['positions'])
+    wall = sgfcase.wall_time(os.path.join(case, 'log.sphGeoFoam'))
+    return (ga,) + measure(t, g, tauP, t0, T, G0) + (n, wall, (g, tauP), measure(t, g, tau, t0, T, G0)[0])
+
+
+def measure(t, g, tau, t0, T, G0):
+    """G/Gmax and xi of the loop from t0 (+ga) over one period, as soilElementTest measures."""
     kMax, kMin = 0, int(np.argmin(np.abs(t - (t0 + T / 2))))
     tauA = 0.5 * (tau[kMax] - tau[kMin])
     gA = 0.5 * (g[kMax] - g[kMin])
     area = abs(np.trapz(tau, g))
-    n = len(sgfcase.read_cloud(case, '0')['positions'])
-    return ga, tauA / gA / G0, area / (2 * np.pi * tauA * gA), n, sgfcase.wall_time(os.path.join(case, 'log.sphGeoFoam')), (g, tau)
+    return tauA / gA / G0, area / (2 * np.pi * tauA * gA)
 
 
 def driver():
@@ -61,23 +72,24 @@ def compare(run):
     ref = driver()
     rows, ok = [], True
     for case in sorted(glob.glob(os.path.join(run, 'g*')), key=lambda c: float(c.rsplit('g', 1)[1])):
-        ga, G, xi, n, wall, curve = loop(case)
+        ga, G, xi, n, wall, curve, Gwall = loop(case)
         Gd, xid = ref[round(np.log10(ga), 3)]
         eG, eX = 100 * (G / Gd - 1), 100 * (xi / xid - 1)
         good = abs(eG) <= TOL_G and (abs(eX) <= TOL_XI or abs(xi - xid) <= TOL_XI_ABS)
         ok &= good
-        rows.append((ga, G, Gd, eG, xi, xid, eX, n, wall, curve))
+        rows.append((ga, G, Gd, eG, xi, xid, eX, n, wall, curve, 100 * (Gwall / Gd - 1)))
     return rows, ok
 
 
 def one(run):
     rows, ok = compare(run)
     print('SPH simple-shear sample %s against the material-point driver' % run)
-    print('gammaA     G/Gmax   driver   err      damping  driver   err      wall')
-    lines = ['# gammaA G/Gmax driver err_pct damping driver err_pct particles wall_s']
-    for ga, G, Gd, eG, xi, xid, eX, n, wall, _ in rows:
-        print('%-10.3g %-8.4f %-8.4f %+6.2f%%  %-8.4f %-8.4f %+6.2f%%  %.0f s' % (ga, G, Gd, eG, xi, xid, eX, wall))
-        lines.append('%.6g %.6f %.6f %.3f %.6f %.6f %.3f %d %.1f' % (ga, G, Gd, eG, xi, xid, eX, n, wall))
+    print('(tau: the particles\' stress; the last column: the error of G/Gmax from the plate\'s force instead)')
+    print('gammaA     G/Gmax   driver   err      damping  driver   err      wall   G from plate force')
+    lines = ['# gammaA G/Gmax driver err_pct damping driver err_pct particles wall_s errG_plateForce_pct']
+    for ga, G, Gd, eG, xi, xid, eX, n, wall, _, eW in rows:
+        print('%-10.3g %-8.4f %-8.4f %+6.2f%%  %-8.4f %-8.4f %+6.2f%%  %4.0f s %+6.2f%%' % (ga, G, Gd, eG, xi, xid, eX, wall, eW))
+        lines.append('%.6g %.6f %.6f %.3f %.6f %.6f %.3f %d %.1f %.3f' % (ga, G, Gd, eG, xi, xid, eX, n, wall, eW))
     open('validation/sph_result.txt', 'w').write('\n'.join(lines) + '\n')
     plot(rows, run)
     print('agreement within %g %% (G/Gmax) and %g %% or %g points (damping): %s'
@@ -112,16 +124,16 @@ def plot(rows, run):
 
 
 def sweep(runs):
-    print('# dx_m particles mean|err G| max|err G| mean|err xi| wall_s (all amplitudes)')
-    lines = ['# dx_m particles meanErrG_pct maxErrG_pct meanErrXi_pct wall_s']
+    print('# dx_m particles mean|err G| max|err G| mean|err xi| wall_s (all amplitudes) mean err G from the plate force')
+    lines = ['# dx_m particles meanErrG_pct maxErrG_pct meanErrXi_pct wall_s meanErrG_plateForce_pct']
     ok = True
     for run in sorted(runs, key=lambda r: -float(r.rsplit('dx', 1)[1])):
         rows, good = compare(run)
         ok &= good
         eG = np.abs([r[3] for r in rows])
         eX = np.abs([r[6] for r in rows])
-        line = '%g %d %.3f %.3f %.3f %.1f' % (float(run.rsplit('dx', 1)[1]), rows[0][7], eG.mean(), eG.max(),
-                                              eX.mean(), sum(r[8] for r in rows))
+        line = '%g %d %.3f %.3f %.3f %.1f %.3f' % (float(run.rsplit('dx', 1)[1]), rows[0][7], eG.mean(), eG.max(),
+                                                   eX.mean(), sum(r[8] for r in rows), np.mean([r[10] for r in rows]))
         print(line)
         lines.append(line)
     open('validation/sph_sweep.txt', 'w').write('\n'.join(lines) + '\n')

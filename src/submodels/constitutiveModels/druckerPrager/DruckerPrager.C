@@ -122,10 +122,11 @@ DruckerPrager::DruckerPrager(const Dictionary& d, int dim, const std::vector<std
     }
 }
 
-double DruckerPrager::shearModulus(ParticleFields& f, int i, double dt, double cNow) const {
+double DruckerPrager::shearModulus(const MkzModulus::State& ms, const ParticleFields& f, int i, double dt,
+                                   double cNow) const {
     if (!mkz_) return el_.G;
     const double tauF = std::sqrt(2.0 / 3.0) * (dp_.kappa * cNow - dp_.alpha * f.sigma[i].tr());
-    return mkz_->step(f, i, dt, el_.G, c_ > 0 ? cNow / c_ : 1.0, tauF);
+    return mkz_->step(ms, f, i, dt, el_.G, c_ > 0 ? cNow / c_ : 1.0, tauF);
 }
 
 void DruckerPrager::addState(ParticleFields& f) {
@@ -141,9 +142,10 @@ void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& mem
     if (softening_ || mkz_) {
         const ConstantCohesion constant(c);
         const SofteningLaw& law = softening_ ? *softening_ : static_cast<const SofteningLaw&>(constant);
+        const MkzModulus::State ms = mkzState(f);
         for (long k = 0; k < n; ++k) {
             const int i = members[k];
-            const double Gi = shearModulus(f, i, dt, law.c(epsP[i]));
+            const double Gi = shearModulus(ms, f, i, dt, law.c(epsP[i]));
             const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, Gi);
             const ReturnResult r = druckerPragerReturn(trial, K, Gi, dp, law, epsP[i]);
             f.sigma[i] = r.sigma;

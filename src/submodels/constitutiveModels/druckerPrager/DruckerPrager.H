@@ -100,7 +100,9 @@ protected:
     DruckerPrager(const Dictionary& d, int dim, const std::vector<std::string>& extraKeywords);
     /// Shear modulus of particle i's elastic predictor over dt: G, or the MKZ tangent (which
     /// advances the MKZ state) when the material has one.
-    double shearModulus(ParticleFields& f, int i, double dt, double cNow) const;
+    /// The MKZ state arrays (empty without mkz), for shearModulus.
+    MkzModulus::State mkzState(ParticleFields& f) const { return mkz_ ? mkz_->state(f) : MkzModulus::State{}; }
+    double shearModulus(const MkzModulus::State& ms, const ParticleFields& f, int i, double dt, double cNow) const;
 
 private:
     DruckerPragerConstants dp_;

@@ -26,11 +26,17 @@ void MkzModulus::addState(ParticleFields& f) const {
     f.addScalar("mkzDistance", 0.0);
 }
 
-double MkzModulus::step(ParticleFields& f, int i, double dt, double G0, double cRatio, double tauF) const {
-    SymmTensor& e = f.tensorState.at("mkzStrain")[i];
-    SymmTensor& rev = f.tensorState.at("mkzReversal")[i];
-    double& branch = f.scalarState.at("mkzBranch")[i];
-    double& last = f.scalarState.at("mkzDistance")[i];
+MkzModulus::State MkzModulus::state(ParticleFields& f) const {
+    return {f.tensorState.at("mkzStrain").data(), f.tensorState.at("mkzReversal").data(),
+            f.scalarState.at("mkzBranch").data(), f.scalarState.at("mkzDistance").data()};
+}
+
+double MkzModulus::step(const State& s, const ParticleFields& f, int i, double dt, double G0, double cRatio,
+                        double tauF) const {
+    SymmTensor& e = s.strain[i];
+    SymmTensor& rev = s.reversal[i];
+    double& branch = s.branch[i];
+    double& last = s.distance[i];
     const SymmTensor de = dt * f.strainRate[i];
     const SymmTensor eNew = e + de;
     double dNew = octahedral(eNew - rev);
@@ -42,7 +48,7 @@ double MkzModulus::step(ParticleFields& f, int i, double dt, double G0, double c
     const double dMid = octahedral(e + 0.5 * de - rev);
     e = eNew;
     last = dNew;
-    const double G0s = G0 * (d_ > 0 ? std::pow(std::max(cRatio, 0.0), d_) : 1.0);
+    const double G0s = G0 * (d_ > 0 && cRatio != 1.0 ? std::pow(std::max(cRatio, 0.0), d_) : 1.0);
     if (!(tauF > 0) || !(G0s > 0)) return G0s;
     const double gr = tauF / G0s;
     const double xb = std::pow(dMid / (branch * gr), b_);

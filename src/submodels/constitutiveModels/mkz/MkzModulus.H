@@ -42,10 +42,19 @@ class MkzModulus {
 public:
     explicit MkzModulus(const Dictionary& d);
     void addState(ParticleFields& f) const;
+    /// The model's per-particle state arrays, looked up once per update (not per particle).
+    struct State {
+        SymmTensor* strain = nullptr;
+        SymmTensor* reversal = nullptr;
+        double* branch = nullptr;
+        double* distance = nullptr;
+    };
+    State state(ParticleFields& f) const;
     /// Tangent shear modulus of particle i for the coming step of length dt (strain rate
     /// f.strainRate[i]); advances its strain, reversal point and branch. G0 elastic modulus,
     /// cRatio = c(epsP)/c(0), tauF = tau_f,oct at the current stress.
-    double step(ParticleFields& f, int i, double dt, double G0, double cRatio, double tauF) const;
+    double step(const State& s, const ParticleFields& f, int i, double dt, double G0, double cRatio,
+                double tauF) const;
     double a() const { return a_; }
     double b() const { return b_; }
 

@@ -57,8 +57,9 @@ void ViscoplasticDruckerPrager::correctStress(ParticleFields& f, const std::vect
     const double K = el_.K;
     const DruckerPragerConstants& dp = constants();
     const SofteningLaw& law = softening() ? *softening() : static_cast<const SofteningLaw&>(constant_);
+    const MkzModulus::State ms = mkzState(f);
     for (const int i : members) {
-        const double Gi = shearModulus(f, i, dt, law.c(epsP[i]));
+        const double Gi = shearModulus(ms, f, i, dt, law.c(epsP[i]));
         const SymmTensor trial = elasticTrial(f.sigma[i], f.strainRate[i], f.spin[i], dt, K, Gi);
         const ReturnResult r = viscoplasticReturn(trial, K, Gi, dp, law, epsP[i], dt, gamma1_, gamma2_);
         f.sigma[i] = r.sigma;
