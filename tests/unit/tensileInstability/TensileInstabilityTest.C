@@ -131,3 +131,56 @@ TEST(ConservativeSmoothing, ConservesMomentumAndSmooths) {
     EXPECT_LT(w1, (1 - 0.5 * 0.05) * w0) << "the checkerboard wiggle should be damped";
     EXPECT_GT(w1, (1 - 3 * 0.05) * w0) << "damped by more than alpha allows";
 }
+
+// With linearCorrection, a linear velocity field is left alone everywhere, the free edges and
+// corners included (the plain average is one-sided there and pulls the edge particles); a
+// checkerboard on top of it is still damped.
+TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
+    const double dx = 0.01;
+    const int nx = 10;
+    auto run = [&](const std::string& tensile, double wiggle, double& maxChange, double& wiggleLeft) {
+        CloudGeometry g;
+        g.dim = 2; g.spacing = dx; g.materialNames = {"m"};
+        CloudData soil;
+        soil.name = "soil";
+        std::vector<double> m, rho;
+        std::vector<long> mat, ids;
+        std::vector<Vec3> U, U0;
+        for (int j = 0; j < nx; ++j)
+            for (int i = 0; i < nx; ++i) {
+                const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
+                soil.positions.push_back({x, y, 0});
+                m.push_back(1e6 * dx * dx); rho.push_back(1e6); mat.push_back(0); ids.push_back(j * nx + i);
+                U0.push_back({0.1 * x + 0.3 * y, -0.2 * x + 0.05 * y, 0}); // a general linear field
+                U.push_back(U0.back() + Vec3{wiggle * (((i + j) % 2) ? 1 : -1), 0, 0});
+            }
+        soil.scalarFields = {{"mass", m}, {"rho", rho}};
+        soil.labelFields = {{"material", mat}, {"origId", ids}};
+        soil.vectorFields = {{"U", U}};
+        const auto props = Dictionary::fromString(
+            "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
+            "kernelGradientCorrection yes;\n"
+            "materials { m { type linearElastic; rho 1e6; E 1e-6; nu 0.3; } }\n"
+            "tensileInstability { " + tensile + " }");
+        SphCloud c("soil", props, g, soil, nullptr);
+        c.computeRates(); // the velocity gradient the correction uses
+        c.evolve(1e-9);
+        maxChange = 0; wiggleLeft = 0;
+        const auto& f = c.fields();
+        for (std::size_t k = 0; k < f.nSoil; ++k) {
+            const Vec3 d = f.v[k] - U[f.origId[k]];
+            maxChange = std::max(maxChange, std::sqrt(mag2(d)));
+            wiggleLeft = std::max(wiggleLeft, std::abs(f.v[k].x - U0[f.origId[k]].x));
+        }
+    };
+    double plain, corrected, w;
+    run("type conservativeSmoothing; alpha 0.5;", 0, plain, w);
+    run("type conservativeSmoothing; alpha 0.5; linearCorrection yes;", 0, corrected, w);
+    std::cout << "largest velocity change of a linear field by one smoothing: plain " << plain
+              << ", linear part kept " << corrected << "\n";
+    EXPECT_GT(plain, 1e-4);       // the edges are pulled (a velocity difference of 0.3 dx per dx)
+    EXPECT_LT(corrected, 1e-9);   // round-off
+    double wc;
+    run("type conservativeSmoothing; alpha 0.5; linearCorrection yes;", 1e-3, corrected, wc);
+    EXPECT_LT(wc, 0.9e-3) << "the checkerboard on top of the linear field is still damped";
+}

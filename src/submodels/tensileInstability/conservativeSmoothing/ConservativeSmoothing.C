@@ -7,15 +7,26 @@
 namespace sgf {
 
 ConservativeSmoothing::ConservativeSmoothing(const Dictionary& d) {
-    d.checkKeywords({"type", "alpha"});
+    d.checkKeywords({"type", "alpha", "linearCorrection"});
     alpha_ = d.getOrDefault<double>("alpha", 0.05);
+    linear_ = d.getOrDefault<bool>("linearCorrection", false);
     if (!(alpha_ > 0 && alpha_ < 1)) d.error("alpha", "expected a coefficient in (0, 1) (Randles & Libersky: < 0.5)");
 }
 
 std::string ConservativeSmoothing::describe() const {
     std::ostringstream s;
-    s << "conservativeSmoothing (alpha " << alpha_ << ")";
+    s << "conservativeSmoothing (alpha " << alpha_ << (linear_ ? ", linear part kept" : "") << ")";
     return s.str();
+}
+
+Vec3 ConservativeSmoothing::gradientTimes(const ParticleFields& f, int i, int j, const Vec3& d) {
+    // 1/2 (L_i + L_j) d with L = D + W from the last evaluation (W_xy = spin.z, W_xz = spin.y,
+    // W_yz = spin.x, as jaumannIncrement reads them)
+    const SymmTensor D = 0.5 * (f.strainRate[i] + f.strainRate[j]);
+    const Vec3 w = 0.5 * (f.spin[i] + f.spin[j]);
+    return {D.xx * d.x + (D.xy + w.z) * d.y + (D.xz + w.y) * d.z,
+            (D.xy - w.z) * d.x + D.yy * d.y + (D.yz + w.x) * d.z,
+            (D.xz - w.y) * d.x + (D.yz - w.x) * d.y + D.zz * d.z};
 }
 
 void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, const KernelTable& W,
@@ -44,11 +55,16 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
                     const double dB = (*in.wallDistance)[j - wallBegin];
                     const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], f.v[j], n, dot(r, n) - dB, dB,
                                                                   w.betaMax, w.noSlip, in.dMin);
-                    dv += (f.m[j] / f.rho[i] * W(r2)) * (vg - f.v[i]);
+                    Vec3 e = vg - f.v[i];
+                    if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
+                    dv += (f.m[j] / f.rho[i] * W(r2)) * e;
                     continue;
                 }
                 const double w = 2.0 * f.m[j] / (f.rho[i] + f.rho[j]) * W(r2);
-                dv += w * (f.v[j] - f.v[i]);
+                Vec3 e = f.v[j] - f.v[i];
+                // 1/2 (L_i + L_j)(x_j - x_i), antisymmetric; images have no rates of their own: L_i
+                if (linear_) e -= gradientTimes(f, i, j < wallEnd ? j : i, -1.0 * r);
+                dv += w * e;
                 dr += w * (f.rho[j] - f.rho[i]);
             }
             dv_[i] = alpha_ * dv;

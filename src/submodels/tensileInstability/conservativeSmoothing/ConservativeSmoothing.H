@@ -18,11 +18,23 @@ Description
     measures 4.5 % damping of a free cantilever against 0.5 % for artificial
     stress.
 
-Usage
-    tensileInstability { type conservativeSmoothing; alpha 0.05; }
+    With `linearCorrection yes` only the part of the velocity difference that
+    the velocity gradient does not explain is smoothed,
+        v_j - v_i - 1/2 (L_i + L_j)(x_j - x_i)     (L from the last evaluation),
+    so a linear velocity field is left alone everywhere, also at free surfaces
+    and walls, where the plain average is one-sided and damps it. What is
+    smoothed is the particle-scale part: the odd-even and tensile modes. The
+    residual is antisymmetric in i, j, so momentum is still conserved. Use
+    it with kernelGradientCorrection, which makes L exact for linear fields at
+    surfaces too.
 
-    | keyword | meaning                            | default |
-    | alpha   | relaxation coefficient (< 0.5)     | 0.05    |
+Usage
+    tensileInstability { type conservativeSmoothing; alpha 0.05; linearCorrection no; }
+
+    | keyword          | meaning                                          | default |
+    | alpha            | relaxation coefficient (< 0.5)                   | 0.05    |
+    | linearCorrection | smooth only what the velocity gradient does not  | no      |
+    |                  | explain (keeps linear fields exactly)            |         |
 \*---------------------------------------------------------------------------*/
 #include "cloud/Interactions.H"
 #include "particles/NeighbourList.H"
@@ -47,7 +59,10 @@ public:
                const InteractionInput& walls);
 
 private:
+    /// 1/2 (L_i + L_j) d, L the velocity gradient of the last evaluation.
+    static Vec3 gradientTimes(const ParticleFields& f, int i, int j, const Vec3& d);
     double alpha_ = 0.05;
+    bool linear_ = false;
     std::vector<Vec3> dv_;
     std::vector<double> drho_;
 };
