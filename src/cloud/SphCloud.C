@@ -192,6 +192,16 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
                 b.subDict(key).error("period", "period " + std::to_string(p->period()) +
                                                    " m is shorter than twice the kernel reach (2 x " +
                                                    std::to_string(reach) + " m): make the box wider");
+            // the soil must fill the period: wider, and the wrap puts particles onto others
+            double lo = 1e300, hi = -1e300;
+            for (std::size_t i = 0; i < f_.nSoil; ++i) {
+                const double d = dot(f_.x[i] - p->imageTransforms()[0].point, p->imageTransforms()[0].normal);
+                lo = std::min(lo, d); hi = std::max(hi, d);
+            }
+            if (f_.nSoil > 0 && hi - lo > p->period())
+                b.subDict(key).error("period", "the soil spans " + std::to_string(hi - lo) +
+                                                   " m along the normal, more than the period " +
+                                                   std::to_string(p->period()) + " m: the faces must enclose it");
             periodic_.push_back(p);
         }
         for (const auto& t : model->imageTransforms()) imageTransforms_.push_back(t);
@@ -334,6 +344,8 @@ void SphCloud::refreshImages() {
         f_.v[i] = T.mapVector(f_.v[s]);
         f_.sigma[i] = T.mapTensor(f_.sigma[s]);
         f_.rho[i] = f_.rho[s];
+        f_.strainRate[i] = T.mapTensor(f_.strainRate[s]); // the source's last rates (smoothing uses them)
+        f_.spin[i] = T.mapSpin(f_.spin[s]);
     }
 }
 

@@ -18,6 +18,9 @@ Description
         sigma^{n+1}   = sigma~(sigma^n, dt D^{n+1/2})
                         + dt (W^{n+1/2} sigma^{n+1/2} - sigma^{n+1/2} W^{n+1/2})          (3-59d)
     so the rotation is second order (the predicted half-step stress is rotated).
+    The rotation is added after the return mapping, so a stress on the yield
+    surface (at the apex above all) can lie outside it by O(dt W sigma) until
+    the next step's return mapping.
 
 Usage
     integrator { type leapFrog; }      // or predictorCorrector

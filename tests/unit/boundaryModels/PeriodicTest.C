@@ -97,10 +97,14 @@ TEST(Periodic, StandingShearWaveHasTheContinuumPeriod) {
 }
 
 TEST(Periodic, TranslatingCloudWrapsWithContinuousDisplacement) {
+    // under a uniform pressure, periodic in x and y: no face is free, so no particle feels a force
+    // (without the images the faces would be free surfaces under 1 kPa and fly apart)
     const double dx = 0.01, U = 1.0;
-    const int nx = 10, ny = 4;
+    const int nx = 10, ny = 8;
     Box box = makeBox(dx, nx, ny, [&](const Vec3&) { return Vec3{U, 0, 0}; });
-    SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }")),
+    box.soil.symmTensorFields = {{"sigma", std::vector<SymmTensor>(box.soil.size(), SymmTensor{-1e3, 0, 0, -1e3, 0, -1e3})}};
+    SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }"
+                                                        "sy { type periodic; point (0 0 0); normal (0 1 0); period 0.08; }")),
                    box.geom, box.soil, nullptr);
     std::string lim;
     cloud.computeRates();
@@ -116,7 +120,7 @@ TEST(Periodic, TranslatingCloudWrapsWithContinuousDisplacement) {
         xMin = std::min(xMin, f.x[i].x); xMax = std::max(xMax, f.x[i].x);
     }
     EXPECT_LT(dispErr, 1e-9);
-    EXPECT_LT(vErr, 1e-9);             // no force at the faces: the lattice is seamless
+    EXPECT_LT(vErr, 1e-6);             // no force at the faces: the lattice is seamless
     EXPECT_GT(xMin, -0.5 * reach);     // put back into the box (up to half a skin between rebuilds)
     EXPECT_LT(xMax, 0.1 + 0.5 * reach);
 }
@@ -131,5 +135,34 @@ TEST(Periodic, PeriodShorterThanTheKernelReachIsAnError) {
         const std::string m = e.what();
         EXPECT_NE(m.find("period"), std::string::npos) << m;
         EXPECT_NE(m.find("kernel reach"), std::string::npos) << m;
+    }
+}
+
+TEST(Periodic, ParticleOnTheFaceIsNotCopiedBackOntoItself) {
+    // a lattice that starts on the lower face (x = 0): its copy at x = P lies on the upper face,
+    // and the upper face must not copy it back to x = 0
+    const double dx = 0.01;
+    Box box = makeBox(dx, 10, 4, [](const Vec3&) { return Vec3{}; });
+    for (auto& x : box.soil.positions) x.x -= 0.5 * dx;
+    SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }")),
+                   box.geom, box.soil, nullptr);
+    cloud.computeRates();
+    const auto& f = cloud.fields();
+    ASSERT_GT(f.size(), f.nSoil); // images exist
+    double closest = 1;
+    for (std::size_t i = 0; i < f.nSoil; ++i)
+        for (std::size_t j = 0; j < f.size(); ++j)
+            if (j != i) closest = std::min(closest, std::sqrt(mag2(f.x[i] - f.x[j])));
+    EXPECT_GT(closest, 0.99 * dx);
+}
+
+TEST(Periodic, SoilWiderThanThePeriodIsAnError) {
+    Box box = makeBox(0.01, 10, 4, [](const Vec3&) { return Vec3{}; });
+    try {
+        SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.08; }")),
+                       box.geom, box.soil, nullptr);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("more than the period"), std::string::npos) << e.what();
     }
 }

@@ -17,6 +17,7 @@ std::vector<ImageTransform> Periodic::imageTransforms() const {
     ImageTransform lower, upper;
     lower.point = p_; lower.normal = n_; lower.reflect = false; lower.shift = period_ * n_;
     upper.point = p_ + period_ * n_; upper.normal = -1.0 * n_; upper.reflect = false; upper.shift = -period_ * n_;
+    upper.openAtPlane = true; // the soil is in [0, period): nothing real lies on the upper face
     return {lower, upper};
 }
 

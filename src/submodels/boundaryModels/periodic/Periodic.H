@@ -11,6 +11,10 @@ Description
     lists are rebuilt; its displacement stays continuous (the start position
     moves with it). Two periodic boundaries (x and z) compose: corner images.
 
+    The soil must fill the box: soil wider than the period is an error. A
+    `surfaceLoads` box selects particles by their start position, which moves
+    by whole periods with a wrapped particle: let a load box span the period.
+
     Walls crossing a periodic direction are not copied: give a wall plane along
     that direction an overhang (setParticles `overhang`) of at least the kernel
     reach beyond the box, as the simple-shear sample of tutorials/mkzCurves does.

@@ -62,8 +62,8 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
                 }
                 const double w = 2.0 * f.m[j] / (f.rho[i] + f.rho[j]) * W(r2);
                 Vec3 e = f.v[j] - f.v[i];
-                // 1/2 (L_i + L_j)(x_j - x_i), antisymmetric; images have no rates of their own: L_i
-                if (linear_) e -= gradientTimes(f, i, j < wallEnd ? j : i, -1.0 * r);
+                // 1/2 (L_i + L_j)(x_j - x_i), antisymmetric (images carry their source's mapped rates)
+                if (linear_) e -= gradientTimes(f, i, j, -1.0 * r);
                 dv += w * e;
                 dr += w * (f.rho[j] - f.rho[i]);
             }

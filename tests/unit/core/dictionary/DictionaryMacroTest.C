@@ -209,12 +209,12 @@ TEST(DictionaryInclude, EnvironmentVariablesInFileNames) {
         fs::create_directories(dir / "system");
         std::ofstream(dir / "system" / "shared") << "width 0.04;\n";
         std::ofstream(dir / "constant" / "props") << "#include \"$FOAM_CASE/system/shared\"\nP $width;\n";
-        const fs::path here = fs::current_path();
+        struct Back { // back to the working folder and rid of the case, even if the read throws
+            fs::path here, dir;
+            ~Back() { fs::current_path(here); fs::remove_all(dir); }
+        } back{fs::current_path(), dir};
         fs::current_path(dir);
-        const auto f = Dictionary::fromFile("constant/props");
-        fs::current_path(here);
-        fs::remove_all(dir);
-        EXPECT_DOUBLE_EQ(f.get<double>("P"), 0.04);
+        EXPECT_DOUBLE_EQ(Dictionary::fromFile("constant/props").get<double>("P"), 0.04);
     }
     EXPECT_HAS(parseError("#include \"$SGF_NO_SUCH_VARIABLE/x\"\n"),
                "t:1: undefined environment variable '$SGF_NO_SUCH_VARIABLE' in #include file name");
