@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE SGF_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C")
 add_executable(unitTests ${SGF_UNIT_TESTS})
 target_link_libraries(unitTests PRIVATE sphGeoFoamLib GTest::gtest GTest::gtest_main)
+target_include_directories(unitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/unit")  # LatticeCloud.H
 target_compile_definitions(unitTests PRIVATE
   SGF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(unitTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 // displacement; a period shorter than the kernel reach is an input error naming the keyword.
 #include "cloud/SphCloud.H"
 #include "core/error/Error.H"
+#include "LatticeCloud.H"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -14,35 +15,8 @@ using namespace sgf;
 namespace {
 const double kPi = 3.14159265358979323846;
 
-struct Box {
-    CloudData soil;
-    CloudGeometry geom;
-};
-// nx x ny particles at spacing dx filling [0, nx dx) x [0, ny dx), velocity from u(x)
-template <class U> Box makeBox(double dx, int nx, int ny, U u) {
-    Box b;
-    b.geom.dim = 2;
-    b.geom.spacing = dx;
-    b.geom.materialNames = {"solid"};
-    b.soil.name = "soil";
-    std::vector<double> m, rho;
-    std::vector<long> mat, id;
-    std::vector<Vec3> vel;
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-            const Vec3 x{(i + 0.5) * dx, (j + 0.5) * dx, 0};
-            b.soil.positions.push_back(x);
-            m.push_back(1000 * dx * dx);
-            rho.push_back(1000);
-            mat.push_back(0);
-            id.push_back(static_cast<long>(id.size()));
-            vel.push_back(u(x));
-        }
-    b.soil.scalarFields = {{"mass", m}, {"rho", rho}};
-    b.soil.labelFields = {{"material", mat}, {"origId", id}};
-    b.soil.vectorFields = {{"U", vel}};
-    return b;
-}
+using Box = test::Lattice;
+template <class U> Box makeBox(double dx, int nx, int ny, U u) { return test::lattice2D(nx, ny, dx, 1000, u); }
 std::string props(const std::string& boundaries) {
     return R"(
         kernel { type cubicSpline; }

@@ -3,6 +3,7 @@
 // (Eq. 3-59d). For a stress carried by a spin that changes in time, w(t) = w0 (1 + t/tau), the
 // exact answer is the stress rotated by theta(t) = integral of w; the split converges at second
 // order, where rotating the stress at n in the corrector (the unsplit update) is first order.
+#include "LatticeCloud.H"
 #include "cloud/SphCloud.H"
 #include "submodels/constitutiveModels/ConstitutiveModel.H"
 #include "submodels/integrators/Integrator.H"
@@ -73,32 +74,10 @@ namespace {
 double quarterTurnError(int nSteps) {
     const double dx = 0.01, w = 1.0;
     const int n = 12;
-    CloudData soil;
-    CloudGeometry geom;
-    geom.dim = 2;
-    geom.spacing = dx;
-    geom.materialNames = {"solid"};
-    soil.name = "soil";
-    std::vector<double> m, rho;
-    std::vector<long> mat, id;
-    std::vector<Vec3> U;
-    std::vector<SymmTensor> sig;
     const SymmTensor s0{3, 1, 0, -1, 0, 0.5};
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const Vec3 x{(i + 0.5 - n / 2.0) * dx, (j + 0.5 - n / 2.0) * dx, 0};
-            soil.positions.push_back(x);
-            m.push_back(1e6 * dx * dx);
-            rho.push_back(1e6);
-            mat.push_back(0);
-            id.push_back(static_cast<long>(id.size()));
-            U.push_back({-w * x.y, w * x.x, 0}); // rigid rotation, counter-clockwise
-            sig.push_back(s0);
-        }
-    soil.scalarFields = {{"mass", m}, {"rho", rho}};
-    soil.labelFields = {{"material", mat}, {"origId", id}};
-    soil.vectorFields = {{"U", U}};
-    soil.symmTensorFields = {{"sigma", sig}};
+    test::Lattice b = test::lattice2D(n, n, dx, 1e6, [&](const Vec3& x) { return Vec3{-w * x.y, w * x.x, 0}; },
+                                      Vec3{-0.5 * n * dx, -0.5 * n * dx, 0}); // rigid rotation, counter-clockwise
+    b.soil.symmTensorFields = {{"sigma", std::vector<SymmTensor>(b.soil.size(), s0)}};
     const std::string props = R"(
         kernel { type cubicSpline; }
         smoothingLengthRatio 1.2;
@@ -107,7 +86,7 @@ double quarterTurnError(int nSteps) {
         kernelGradientCorrection yes;
         materials { solid { type linearElastic; rho 1e6; E 1e-3; nu 0.3; } }
     )";
-    SphCloud cloud("soil", Dictionary::fromString(props), geom, soil, nullptr);
+    SphCloud cloud("soil", Dictionary::fromString(props), b.geom, b.soil, nullptr);
     const double T = 0.5 * M_PI / w, dt = T / nSteps;
     for (int k = 0; k < nSteps; ++k) {
         auto& g = cloud.fields(); // driven: the velocity of a rigid rotation at every step

@@ -1,6 +1,7 @@
 // Tensile-instability remedies (theory.md §1): the artificial stress R of Monaghan (2000) from
 // the tensile principal stresses only; in a cloud, no term without tension, momentum conserved
 // with it; conservative smoothing (Randles & Libersky 1996) conserves momentum and smooths.
+#include "LatticeCloud.H"
 #include "cloud/SphCloud.H"
 #include "submodels/tensileInstability/artificialStress/ArtificialStress.H"
 
@@ -139,30 +140,21 @@ TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
     const double dx = 0.01;
     const int nx = 10;
     auto run = [&](const std::string& tensile, double wiggle, double& maxChange, double& wiggleLeft) {
-        CloudGeometry g;
-        g.dim = 2; g.spacing = dx; g.materialNames = {"m"};
-        CloudData soil;
-        soil.name = "soil";
-        std::vector<double> m, rho;
-        std::vector<long> mat, ids;
-        std::vector<Vec3> U, U0;
-        for (int j = 0; j < nx; ++j)
-            for (int i = 0; i < nx; ++i) {
-                const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
-                soil.positions.push_back({x, y, 0});
-                m.push_back(1e6 * dx * dx); rho.push_back(1e6); mat.push_back(0); ids.push_back(j * nx + i);
-                U0.push_back({0.1 * x + 0.3 * y, -0.2 * x + 0.05 * y, 0}); // a general linear field
-                U.push_back(U0.back() + Vec3{wiggle * (((i + j) % 2) ? 1 : -1), 0, 0});
-            }
-        soil.scalarFields = {{"mass", m}, {"rho", rho}};
-        soil.labelFields = {{"material", mat}, {"origId", ids}};
-        soil.vectorFields = {{"U", U}};
+        const auto linear = [](const Vec3& x) { return Vec3{0.1 * x.x + 0.3 * x.y, -0.2 * x.x + 0.05 * x.y, 0}; };
+        test::Lattice b = test::lattice2D(nx, nx, dx, 1e6, linear, Vec3{}, "m"); // a general linear field
+        std::vector<Vec3> U0, U;
+        for (std::size_t k = 0; k < b.soil.size(); ++k) {
+            const int i = static_cast<int>(k) % nx, j = static_cast<int>(k) / nx;
+            U0.push_back(linear(b.soil.positions[k]));
+            U.push_back(U0.back() + Vec3{wiggle * (((i + j) % 2) ? 1 : -1), 0, 0});
+        }
+        b.soil.vectorFields = {{"U", U}};
         const auto props = Dictionary::fromString(
             "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
             "kernelGradientCorrection yes;\n"
             "materials { m { type linearElastic; rho 1e6; E 1e-6; nu 0.3; } }\n"
             "tensileInstability { " + tensile + " }");
-        SphCloud c("soil", props, g, soil, nullptr);
+        SphCloud c("soil", props, b.geom, b.soil, nullptr);
         c.computeRates(); // the velocity gradient the correction uses
         c.evolve(1e-9);
         maxChange = 0; wiggleLeft = 0;
