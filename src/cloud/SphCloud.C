@@ -195,7 +195,7 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
             // the soil must fill the period: wider, and the wrap puts particles onto others
             double lo = 1e300, hi = -1e300;
             for (std::size_t i = 0; i < f_.nSoil; ++i) {
-                const double d = dot(f_.x[i] - p->imageTransforms()[0].point, p->imageTransforms()[0].normal);
+                const double d = p->distance(f_.x[i]);
                 lo = std::min(lo, d); hi = std::max(hi, d);
             }
             if (f_.nSoil > 0 && hi - lo > p->period())
@@ -501,16 +501,22 @@ void SphCloud::updateStress(double dt) {
 
 void SphCloud::keepMidpointStress() {
     Stopwatch sw(times_.constitutive);
-    sigmaRotated_.assign(f_.sigma.begin(), f_.sigma.begin() + f_.nSoil);
+    sigmaRotated_.resize(f_.nSoil);
+    forSoilRanges([&](int, long b, long e) { std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, sigmaRotated_.begin() + b); });
 }
 
 void SphCloud::updateStressSplit(double dt, bool midpoint) {
     // Eq. 3-58 / 3-59d: the models see the strain rate only (spin zero), the rotation follows
     Stopwatch sw(times_.constitutive);
-    const long n = static_cast<long>(f_.nSoil);
-    if (!midpoint) sigmaRotated_.assign(f_.sigma.begin(), f_.sigma.begin() + n);
-    spinKept_.assign(f_.spin.begin(), f_.spin.begin() + n);
-    std::fill(f_.spin.begin(), f_.spin.begin() + n, Vec3{});
+    sigmaRotated_.resize(f_.nSoil);
+    spinKept_.resize(f_.nSoil);
+    forSoilRanges([&](int, long b, long e) { // each thread on its own range, as the update below
+        for (long i = b; i < e; ++i) {
+            if (!midpoint) sigmaRotated_[i] = f_.sigma[i];
+            spinKept_[i] = f_.spin[i];
+            f_.spin[i] = Vec3{};
+        }
+    });
     updateStressNoTimer(dt);
     forSoilRanges([&](int, long b, long e) {
         for (long i = b; i < e; ++i) {

@@ -22,7 +22,7 @@ std::vector<ImageTransform> Periodic::imageTransforms() const {
 }
 
 Vec3 Periodic::wrap(Vec3& x) const {
-    const double k = std::floor(dot(x - p_, n_) / period_);
+    const double k = std::floor(distance(x) / period_);
     if (k == 0) return Vec3{};
     const Vec3 s = (-k * period_) * n_;
     x += s;

@@ -40,6 +40,8 @@ public:
     Periodic(const Dictionary& d, const std::string& name, double dx);
     BoundaryKind kind() const override { return BoundaryKind::periodic; }
     double period() const { return period_; }
+    /// Distance from the lower face along the normal (the box is [0, period)).
+    double distance(const Vec3& x) const { return dot(x - p_, n_); }
     /// The lower face's transform (its soil copied by +period) and the upper face's (by -period).
     std::vector<ImageTransform> imageTransforms() const override;
     /// Put x back into the box by whole periods; returns the shift applied (zero inside).
