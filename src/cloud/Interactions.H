@@ -14,7 +14,13 @@ Description
     1996) L is multiplied by B^-1, B = -sum_j (m_j/rho_j) r_ij (x) grad_i W_ij,
     which makes the velocity gradient exact for a linear field also where the
     support is cut (free surfaces): the outer fibres of a bent beam then take
-    their full strain. The momentum equation stays in its conservative form.
+    their full strain. The momentum equation stays in its conservative form,
+    unless `kernelGradientCorrection full` asks for the corrected one
+    (CorrectionMatrix.H): then the stress term is
+        sum_j m_j (P_i B_i^-1 + P_j B_j^-1) . grad_i W_ij
+    with the matrices of a pass before the loop; artificial stress and
+    viscosity stay uncorrected. The same pass gives the mean weight c_i that
+    `artificialStress { removeMeanField yes; }` subtracts from f_ij^n.
     For a (soil i, ghost j) pair the ghost carries i's stress and density and
     Zhu's velocity (GhostParticles.H); a repulsive wall particle only pushes.
 
@@ -60,6 +66,8 @@ struct InteractionInput {
     double dMin = 0;                                   ///< floor of dA (0.5 particle spacing)
     const KernelTable* artificialStressF = nullptr;    ///< f^n = (W(r)/W(dx))^n against r^2
     const SymmTensor* R = nullptr;                     ///< artificial stress per particle (walls: 0)
+    const double* asMean = nullptr;                    ///< mean-field f^n per particle (or null)
+    const SymmTensor* Binv = nullptr;                  ///< B^-1 per particle (K == 2; walls: unused)
     std::vector<double>* threadBusy = nullptr;         ///< seconds each thread spent in the loop
 };
 
@@ -143,7 +151,8 @@ inline void correctGradient(double (&L)[3][3], const double (&B)[3][3]) {
     }
 }
 
-template <int D, bool AV, bool Ghost, bool Repulsive, bool AS, bool KGC>
+/// K: the kernel gradient correction, 0 none, 1 the velocity gradient, 2 also the momentum equation.
+template <int D, bool AV, bool Ghost, bool Repulsive, bool AS, int K>
 void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const NeighbourList& nl,
               const std::vector<long>& ranges, const InteractionInput& in) {
     const int nSoilI = static_cast<int>(f.nSoil);
@@ -179,6 +188,9 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
             double ax = 0, ay = 0, az = 0, drho = 0;
             double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
             double Bxx = 0, Bxy = 0, Bxz = 0, Byy = 0, Byz = 0, Bzz = 0; // B is symmetric: r (x) F r
+            SymmTensor Bi; // K == 2: B_i^-1 and P_i
+            const SymmTensor Pi0 = a.P();
+            if constexpr (K == 2) Bi = in.Binv[i];
             for (int q = 0; q < nA; ++q) {
                 const int j = active[q];
                 const double r2 = activeR2[q];
@@ -189,10 +201,12 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                 const double F = kernelF(r2);
                 double vjx = b.vx, vjy = b.vy, vjz = 0.0, rhoj = b.rho, cj = b.c, vol = b.vol;
                 if constexpr (D == 3) vjz = b.vz;
-                // P_i + P_j (a ghost's P_j is set below)
+                // P_i + P_j (a ghost's P_j is set below); with K == 2 the stress term is apart
                 double Sxx = a.Pxx + b.Pxx, Sxy = a.Pxy + b.Pxy, Syy = a.Pyy + b.Pyy;
                 double Sxz = 0, Syz = 0, Szz = 0;
                 if constexpr (D == 3) { Sxz = a.Pxz + b.Pxz; Syz = a.Pyz + b.Pyz; Szz = a.Pzz + b.Pzz; }
+                SymmTensor Pj, Bj;
+                if constexpr (K == 2) { Pj = b.P(); Bj = in.Binv[j]; }
                 SymmTensor Rj; // artificial stress of j (a ghost's is set below)
                 if constexpr (AS) Rj = in.R[j];
                 if constexpr (Ghost || Repulsive) {
@@ -214,16 +228,22 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                             vjx = vg.x; vjy = vg.y; vjz = vg.z;
                             rhoj = a.rho; cj = a.c; vol = b.m / a.rho;
                             const SymmTensor Pi = a.P();
-                            const SymmTensor Pj = w.noSlip ? Pi : mirror(Pi, n);
-                            Sxx = Pi.xx + Pj.xx; Sxy = Pi.xy + Pj.xy; Syy = Pi.yy + Pj.yy;
-                            if constexpr (D == 3) { Sxz = Pi.xz + Pj.xz; Syz = Pi.yz + Pj.yz; Szz = Pi.zz + Pj.zz; }
+                            const SymmTensor Pj_ = w.noSlip ? Pi : mirror(Pi, n);
+                            Sxx = Pi.xx + Pj_.xx; Sxy = Pi.xy + Pj_.xy; Syy = Pi.yy + Pj_.yy;
+                            if constexpr (D == 3) { Sxz = Pi.xz + Pj_.xz; Syz = Pi.yz + Pj_.yz; Szz = Pi.zz + Pj_.zz; }
                             if constexpr (AS) Rj = w.noSlip ? in.R[i] : mirror(in.R[i], n);
+                            if constexpr (K == 2) { Pj = Pj_; Bj = w.noSlip ? Bi : mirror(Bi, n); }
                         }
                     }
                 }
+                if constexpr (K == 2) { Sxx = Sxy = Syy = Sxz = Syz = Szz = 0.0; } // stabilisation only
                 if constexpr (AS) {
                     const SymmTensor& Ri = in.R[i];
-                    const double fn = (*in.artificialStressF)(r2);
+                    double fn = (*in.artificialStressF)(r2);
+                    if (in.asMean) { // removeMeanField: a wall particle takes i's c
+                        const bool wall = j >= nSoilI && j < wallEnd;
+                        fn -= 0.5 * (in.asMean[i] + in.asMean[wall ? i : j]);
+                    }
                     Sxx += fn * (Ri.xx + Rj.xx); Sxy += fn * (Ri.xy + Rj.xy); Syy += fn * (Ri.yy + Rj.yy);
                     if constexpr (D == 3) {
                         Sxz += fn * (Ri.xz + Rj.xz); Syz += fn * (Ri.yz + Rj.yz); Szz += fn * (Ri.zz + Rj.zz);
@@ -249,7 +269,13 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                     ax += mj * (Sxx * gx + Sxy * gy);
                     ay += mj * (Sxy * gx + Syy * gy);
                 }
-                if constexpr (KGC) {
+                if constexpr (K == 2) { // P_i B_i^-1 g + P_j B_j^-1 g
+                    const Vec3 g{gx, gy, gz};
+                    const Vec3 fi = dot(Pi0, dot(Bi, g)), fj = dot(Pj, dot(Bj, g));
+                    ax += mj * (fi.x + fj.x); ay += mj * (fi.y + fj.y);
+                    if constexpr (D == 3) az += mj * (fi.z + fj.z);
+                }
+                if constexpr (K == 1) {
                     Bxx -= vol * rx * gx; Bxy -= vol * rx * gy; Byy -= vol * ry * gy;
                     if constexpr (D == 3) { Bxz -= vol * rx * gz; Byz -= vol * ry * gz; Bzz -= vol * rz * gz; }
                 }
@@ -261,7 +287,18 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                     Lzx -= vol * vz * gx; Lzy -= vol * vz * gy; Lzz -= vol * vz * gz;
                 }
             }
-            if constexpr (KGC) {
+            if constexpr (K == 2) {
+                const double l[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
+                const double b[3][3] = {{Bi.xx, Bi.xy, Bi.xz}, {Bi.xy, Bi.yy, Bi.yz}, {Bi.xz, Bi.yz, Bi.zz}};
+                double L[3][3] = {};
+                for (int r = 0; r < D; ++r)
+                    for (int c = 0; c < D; ++c)
+                        for (int q = 0; q < D; ++q) L[r][c] += l[r][q] * b[q][c];
+                Lxx = L[0][0]; Lxy = L[0][1]; Lxz = L[0][2];
+                Lyx = L[1][0]; Lyy = L[1][1]; Lyz = L[1][2];
+                Lzx = L[2][0]; Lzy = L[2][1]; Lzz = L[2][2];
+            }
+            if constexpr (K == 1) {
                 double L[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
                 const double B[3][3] = {{Bxx, Bxy, Bxz}, {Bxy, Byy, Byz}, {Bxz, Byz, Bzz}};
                 correctGradient<D>(L, B);

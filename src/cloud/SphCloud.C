@@ -71,7 +71,13 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
         artificialStressF_ = kernel_->tabulate([&](double r) { return std::pow(kernel_->W(r) / Wdx, n); });
     }
     gravity_ = props.getOrDefault<Vec3>("gravity", Vec3{});
-    kernelCorrection_ = props.getOrDefault<bool>("kernelGradientCorrection", false);
+    if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) asMeanField_ = as->removeMeanField();
+    {
+        // no | yes (the velocity gradient) | full (also the momentum equation); yes/no as a bool
+        const std::string k = props.getWordOrDefault("kernelGradientCorrection",
+                                                     {"no", "yes", "full", "off", "on", "false", "true"}, "no");
+        kernelCorrection_ = k == "full" ? 2 : (k == "yes" || k == "on" || k == "true") ? 1 : 0;
+    }
     skin_ = props.getOrDefault<double>("neighbourSkin", 0.25) * kernel_->cutoff();
     if (skin_ < 0) props.error("neighbourSkin", "skin must be >= 0");
     forceCourant_ = props.getOrDefault<double>("forceCourant", 0.25);
@@ -383,6 +389,7 @@ void SphCloud::computeRatesAhead(double dt) {
         Stopwatch sw(times_.interactions);
         if (geom_.dim == 3) packState(pack3_, dt);
         else packState(pack2_, dt);
+        if (kernelCorrection_ == 2 || asMeanField_) correctionPass();
         dispatchInteractions();
         if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
     }
@@ -439,6 +446,25 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
     }
 }
 
+void SphCloud::correctionPass() {
+    // B^-1 (kernelGradientCorrection full) and the mean f^n (artificialStress removeMeanField)
+    Binv_.resize(f_.size());
+    asMean_.resize(asMeanField_ ? f_.size() : 0);
+    if (repulsiveWall_.size() != wallParams_.size()) {
+        repulsiveWall_.assign(wallParams_.size(), 0);
+        for (std::size_t w = 0; w < wallParams_.size(); ++w)
+            repulsiveWall_[w] = wallParams_[w].kind == BoundaryKind::repulsive;
+    }
+    const KernelTable* asF = asMeanField_ ? &artificialStressF_ : nullptr;
+    std::vector<double>* mean = asMeanField_ ? &asMean_ : nullptr;
+    if (geom_.dim == 3) correctionMatrices<3>(f_, pack3_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean);
+    else correctionMatrices<2>(f_, pack2_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean);
+    for (std::size_t i = f_.nSoil + f_.nWall; i < f_.size(); ++i) { // in order, as the records
+        Binv_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(Binv_[f_.imageSource[i]]);
+        if (mean) asMean_[i] = asMean_[f_.imageSource[i]];
+    }
+}
+
 void SphCloud::dispatchInteractions() {
     InteractionInput in;
     in.kernel = &kernel_->table();
@@ -452,6 +478,8 @@ void SphCloud::dispatchInteractions() {
     in.dMin = 0.5 * geom_.spacing;
     in.artificialStressF = &artificialStressF_;
     in.R = R_.data();
+    in.Binv = Binv_.data();
+    in.asMean = asMeanField_ ? asMean_.data() : nullptr;
     times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges_.size() - 1), 0.0);
     in.threadBusy = &times_.interactionThreads;
     const bool av = viscosity_->active();
@@ -468,7 +496,7 @@ void SphCloud::dispatchInteractions() {
         SGF_CASE(K, S, 2, 1, 0, 0) SGF_CASE(K, S, 2, 1, 0, 1) SGF_CASE(K, S, 2, 1, 1, 0) SGF_CASE(K, S, 2, 1, 1, 1) \
         SGF_CASE(K, S, 3, 0, 0, 0) SGF_CASE(K, S, 3, 0, 0, 1) SGF_CASE(K, S, 3, 0, 1, 0) SGF_CASE(K, S, 3, 0, 1, 1) \
         SGF_CASE(K, S, 3, 1, 0, 0) SGF_CASE(K, S, 3, 1, 0, 1) SGF_CASE(K, S, 3, 1, 1, 0) SGF_CASE(K, S, 3, 1, 1, 1)
-        SGF_CASES(0, 0) SGF_CASES(0, 1) SGF_CASES(1, 0) SGF_CASES(1, 1)
+        SGF_CASES(0, 0) SGF_CASES(0, 1) SGF_CASES(1, 0) SGF_CASES(1, 1) SGF_CASES(2, 0) SGF_CASES(2, 1)
 #undef SGF_CASES
 #undef SGF_CASE
     }
@@ -480,7 +508,8 @@ std::string SphCloud::loopVariant() const {
       << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off")
       << ", symmetry planes " << (imageBoundaries_.size() - periodic_.size()) << ", periodic "
       << periodic_.size() << ", tensile instability " << tensile_->describe()
-      << ", kernel gradient correction " << (kernelCorrection_ ? "on" : "off");
+      << ", kernel gradient correction "
+      << (kernelCorrection_ == 2 ? "full (velocity gradient and momentum)" : kernelCorrection_ ? "velocity gradient" : "off");
     return s.str();
 }
 
@@ -699,8 +728,15 @@ SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
             if (w.kind == BoundaryKind::repulsive) {
                 onSoil = f_.m[i] * Repulsive::force(r, std::sqrt(r2), w.D, w.r0, w.p1, w.p2);
             } else {
-                const SymmTensor S = Pi + (w.noSlip ? Pi : mirror(Pi, wallNormal_[j - wallBegin]));
-                onSoil = (f_.m[i] * f_.m[j] * F(r2)) * dot(S, r);
+                const Vec3& n = wallNormal_[j - wallBegin];
+                const SymmTensor Pj = w.noSlip ? Pi : mirror(Pi, n);
+                if (kernelCorrection_ == 2 && Binv_.size() == f_.size()) { // the pair force of the loop
+                    const SymmTensor& Bi = Binv_[i];
+                    const SymmTensor Bj = w.noSlip ? Bi : mirror(Bi, n);
+                    onSoil = (f_.m[i] * f_.m[j] * F(r2)) * (dot(Pi, dot(Bi, r)) + dot(Pj, dot(Bj, r)));
+                } else {
+                    onSoil = (f_.m[i] * f_.m[j] * F(r2)) * dot(Pi + Pj, r);
+                }
             }
             const Vec3 arm = f_.x[j] - origin, t = cross(arm, -1.0 * onSoil);
             fx -= onSoil.x; fy -= onSoil.y; fz -= onSoil.z;

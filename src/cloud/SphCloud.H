@@ -19,7 +19,9 @@ Usage (constant/cloudProperties)
     boundaries { floor { type ghostParticles; } gate { type ghostParticles; removeAt 0.1; } }
     tensileInstability { type artificialStress; epsilon 0.3; n 4; }   // optional; default none
     kernelGradientCorrection yes;  // strain rate and spin exact for linear fields (Bonet & Lok 1999); default no
+                                   // full: also the stress divergence (CorrectionMatrix.H)
 \*---------------------------------------------------------------------------*/
+#include "cloud/CorrectionMatrix.H"
 #include "cloud/Interactions.H"
 #include "cloud/SurfaceLoads.H"
 #include "core/dictionary/Dictionary.H"
@@ -111,7 +113,8 @@ public:
     /// Load that the soil puts on a wall (theory.md §3, the study's Eq. 3-62...3-64): the reaction
     /// of the pair forces, f_j = -sum_i m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2) . grad_i W_ij
     /// (a ghost's stress is its soil partner's, as in the pair loop; a repulsive wall takes
-    /// minus its push), summed over the wall's particles; torque about `origin`.
+    /// minus its push; with `kernelGradientCorrection full` the corrected pair force), summed over
+    /// the wall's particles; torque about `origin`.
     struct WallLoad { Vec3 force, torque; long nParticles = 0; Vec3 centroid; };
     WallLoad wallLoad(int wallId, const Vec3& origin) const;
     /// Wall id of a wall name, or -1.
@@ -195,7 +198,13 @@ private:
     StressSnapshot saved0_;     ///< saveState() of two-stage integrators
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
-    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false, kernelCorrection_ = false;
+    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
+    int kernelCorrection_ = 0;          ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
+    std::vector<SymmTensor> Binv_;      ///< B^-1 per particle (kernelCorrection_ 2)
+    std::vector<char> repulsiveWall_;   ///< per wall id
+    std::vector<double> asMean_;        ///< mean f^n per particle (artificialStress removeMeanField)
+    bool asMeanField_ = false;
+    void correctionPass();
     PhaseTimes times_;
     // saved state for two-stage integrators
     std::vector<Vec3> v0_;

@@ -2,8 +2,10 @@
 // field is exact at every particle of a free patch, its edges and corners included; without it
 // the particles at the free surface see about half the strain rate.
 #include "cloud/SphCloud.H"
+#include "LatticeCloud.H"
 
 #include <cmath>
+#include <map>
 #include <gtest/gtest.h>
 
 using namespace sgf;
@@ -69,4 +71,102 @@ TEST(KernelGradientCorrection, LinearFieldExactAtFreeSurfaces2D) {
 TEST(KernelGradientCorrection, LinearFieldExactAtFreeSurfaces3D) {
     EXPECT_LT(worstError(3, true), 1e-9);
     EXPECT_GT(worstError(3, false), 0.3);
+}
+
+// ---- `kernelGradientCorrection full`: the stress divergence (CorrectionMatrix.H) ----
+namespace {
+
+/// A strip 10 particles wide (x) and 40 long (y), free on all sides, carrying sigma_yy = k y:
+/// div sigma = (0, k) everywhere, and the long sides are traction free (sigma . e_x = 0), as the
+/// outer fibres of a beam. Over the middle rows (away from the loaded ends): the worst relative
+/// error of dv_y/dt against k/rho, at any particle, in the interior columns, and of a row's sum
+/// (the force on a cross-section, which is what bends a beam); and the total force on the strip.
+struct StripResult { double worst = 0, worstInterior = 0, worstRow = 0; Vec3 total; };
+StripResult strip(const std::string& correction, int dim = 2) {
+    const double dx = 0.01, rho = 1000, k = 1e5;
+    const int nx = 10, nz = dim == 3 ? 6 : 1;
+    auto lat = test::lattice2D(nx, 40, dx, rho, [](const Vec3&) { return Vec3{}; });
+    if (dim == 3) { // the same strip, 6 particles thick in z (free there too)
+        auto& sd = lat.soil;
+        const std::vector<Vec3> plane = sd.positions;
+        sd.positions.clear();
+        for (int l = 0; l < nz; ++l)
+            for (Vec3 x : plane) { x.z = (l + 0.5) * dx; sd.positions.push_back(x); }
+        const std::size_t n = sd.positions.size();
+        lat.geom.dim = 3;
+        std::vector<long> ids(n);
+        for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<long>(i);
+        sd.scalarFields = {{"mass", std::vector<double>(n, rho * dx * dx * dx)}, {"rho", std::vector<double>(n, rho)}};
+        sd.labelFields = {{"material", std::vector<long>(n, 0)}, {"origId", ids}};
+        sd.vectorFields = {{"U", std::vector<Vec3>(n)}};
+    }
+    std::vector<SymmTensor> S;
+    for (const Vec3& x : lat.soil.positions) S.push_back({0, 0, 0, k * x.y, 0, 0});
+    lat.soil.symmTensorFields = {{"sigma", S}};
+    const auto props = Dictionary::fromString(
+        "kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
+        "artificialViscosity { type none; }\n"
+        "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "kernelGradientCorrection " + correction + ";");
+    SphCloud c("soil", props, lat.geom, lat.soil, nullptr);
+    c.computeRates();
+    const auto& f = c.fields();
+    StripResult r;
+    std::map<long, double> rowSum; // row index -> sum of dv_y/dt / (k/rho)
+    for (std::size_t i = 0; i < f.nSoil; ++i) {
+        r.total += f.m[i] * f.dvdt[i];
+        const double y = f.x[i].y;
+        if (y < 0.15 || y > 0.25) continue; // the middle rows
+        const double a = f.dvdt[i].y / (k / rho);
+        r.worst = std::max(r.worst, std::abs(a - 1));
+        const bool inZ = dim == 2 || (f.x[i].z > 0.02 && f.x[i].z < 0.04);
+        if (f.x[i].x > 0.03 && f.x[i].x < 0.07 && inZ) r.worstInterior = std::max(r.worstInterior, std::abs(a - 1));
+        rowSum[std::lround(y / dx - 0.5)] += a;
+    }
+    for (const auto& kv : rowSum) r.worstRow = std::max(r.worstRow, std::abs(kv.second / (nx * nz) - 1));
+    return r;
+}
+
+} // namespace
+
+TEST(KernelGradientCorrection, FullCorrectsTheStressDivergenceAtFreeSurfaces) {
+    const StripResult plain = strip("yes"), full = strip("full");
+    // without the momentum correction the surface columns see 79 % of div sigma and a
+    // cross-section 95 % of its force: the plate is too soft in bending
+    EXPECT_GT(plain.worst, 0.15);
+    EXPECT_GT(plain.worstRow, 0.03);
+    // with it, a cross-section takes its whole force and the interior is exact; the surface
+    // columns are within 6 % (the neighbours' B^-1 differ from i's, so the symmetric form
+    // shifts a little force between the two outer columns)
+    EXPECT_LT(full.worstRow, 1e-3) << "plain " << plain.worstRow;
+    EXPECT_LT(full.worstInterior, 1e-3);
+    EXPECT_LT(full.worst, 0.06);
+    // the pair forces stay antisymmetric: no net force on the free strip
+    EXPECT_LT(mag(full.total), 1e-9);
+}
+
+TEST(KernelGradientCorrection, FullCorrectsTheStressDivergenceAtFreeSurfaces3D) {
+    const StripResult plain = strip("yes", 3), full = strip("full", 3);
+    EXPECT_GT(plain.worstRow, 0.03);
+    EXPECT_LT(full.worstRow, 1e-3) << "plain " << plain.worstRow;
+    EXPECT_LT(full.worstInterior, 1e-3);
+    EXPECT_LT(full.worst, 0.12); // the edges, where two free faces meet
+    EXPECT_LT(mag(full.total), 1e-9);
+}
+
+TEST(KernelGradientCorrection, UnknownModeListsTheChoices) {
+    auto lat = test::lattice2D(4, 4, 0.01, 1000, [](const Vec3&) { return Vec3{}; });
+    const auto props = Dictionary::fromString(
+        "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
+        "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "kernelGradientCorrection fulll;", "cloudProperties");
+    try {
+        SphCloud c("soil", props, lat.geom, lat.soil, nullptr);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("cloudProperties"), std::string::npos) << w;
+        EXPECT_NE(w.find("did you mean 'full'"), std::string::npos) << w;
+        EXPECT_NE(w.find("yes"), std::string::npos) << w;
+    }
 }

@@ -9,16 +9,17 @@
 namespace sgf {
 
 ArtificialStress::ArtificialStress(const Dictionary& d) {
-    d.checkKeywords({"type", "epsilon", "n"});
+    d.checkKeywords({"type", "epsilon", "n", "removeMeanField"});
     epsilon_ = d.getOrDefault<double>("epsilon", 0.3);
     n_ = d.getOrDefault<double>("n", 4.0);
+    removeMeanField_ = d.getOrDefault<bool>("removeMeanField", false);
     if (!(epsilon_ > 0 && epsilon_ <= 1)) d.error("epsilon", "expected a coefficient in (0, 1] (Gray et al.: 0.2-0.3)");
     if (!(n_ >= 1 && n_ <= 16)) d.error("n", "expected an exponent in [1, 16] (Monaghan 2000: 4)");
 }
 
 std::string ArtificialStress::describe() const {
     std::ostringstream s;
-    s << "artificialStress (epsilon " << epsilon_ << ", n " << n_ << ")";
+    s << "artificialStress (epsilon " << epsilon_ << ", n " << n_ << (removeMeanField_ ? ", mean field removed" : "") << ")";
     return s.str();
 }
 

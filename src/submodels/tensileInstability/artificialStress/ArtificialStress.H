@@ -13,12 +13,25 @@ Description
     and an evaluation in which no particle is in tension runs the pair loop
     without the term: a scene without tension pays nothing for it.
 
-Usage
-    tensileInstability { type artificialStress; epsilon 0.3; n 4; }
+    removeMeanField: on a regular lattice the term does not vanish for a
+    smooth R field: it acts as an extra stress c R, with c the f^n-weighted
+    share of the kernel's moment, c_i = sum_j V_j f_ij^n r_ij^2 F_ij /
+    sum_j V_j r_ij^2 F_ij (F = W'/r; 0.5 for the cubic spline at h =
+    1.2 dx), and so softens the material in tension: a cantilever plate swings
+    4 % slow with epsilon 0.3 (tutorials/cantileverBeam). With removeMeanField
+    the pair weight is f_ij^n - (c_i + c_j)/2, which removes that part to
+    first order for a smooth field and keeps the steep rise of f^n that pushes
+    a closing pair apart. (This is a correction of this suite, not of the
+    study; the c_i take a pass over the neighbours of their own, the one of
+    `kernelGradientCorrection full`, CorrectionMatrix.H.)
 
-    | keyword | meaning                                    | default |
-    | epsilon | strength of the repulsion (Gray: 0.2-0.3)  | 0.3     |
-    | n       | exponent of f_ij = W(r)/W(dx) (study: 4)   | 4       |
+Usage
+    tensileInstability { type artificialStress; epsilon 0.3; n 4; removeMeanField yes; }
+
+    | keyword         | meaning                                      | default |
+    | epsilon         | strength of the repulsion (Gray: 0.2-0.3)    | 0.3     |
+    | n               | exponent of f_ij = W(r)/W(dx) (study: 4)     | 4       |
+    | removeMeanField | subtract the lattice's mean f^n (see above)  | no      |
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/tensileInstability/TensileInstability.H"
@@ -32,12 +45,14 @@ public:
     std::string describe() const override;
     double epsilon() const { return epsilon_; }
     double exponent() const { return n_; }
+    bool removeMeanField() const { return removeMeanField_; }
 
     /// R for a stress sigma at density rho; false (and R = 0) when no principal stress is tensile.
     static bool tensor(const SymmTensor& sigma, double rho, double epsilon, SymmTensor& R);
 
 private:
     double epsilon_ = 0.3, n_ = 4;
+    bool removeMeanField_ = false;
 };
 
 } // namespace sgf
