@@ -49,6 +49,8 @@ for v, label in [('elastic-noViscosity', 'linearElastic, no artificial viscosity
                  ('elastic-artificialStress', 'linearElastic, viscosity, artificial stress (eps 0.3, n 4)'),
                  ('elastic-conservativeSmoothing', 'linearElastic, viscosity, conservative smoothing (0.05)'),
                  ('elastic-gradientCorrection', 'linearElastic, viscosity, kernel gradient correction'),
+                 ('elastic-fullCorrection', 'linearElastic, viscosity, kernel gradient correction full (momentum too)'),
+                 ('elastic-artificialStressMeanField', 'linearElastic, viscosity, artificial stress, mean field removed'),
                  ('druckerPrager-noViscosity', 'druckerPrager, no artificial viscosity'),
                  ('druckerPrager', 'druckerPrager, Monaghan viscosity'),
                  ('viscoplasticSoftening', 'viscoplasticDruckerPrager + linear softening, viscosity'),

@@ -389,7 +389,8 @@ void SphCloud::computeRatesAhead(double dt) {
         Stopwatch sw(times_.interactions);
         if (geom_.dim == 3) packState(pack3_, dt);
         else packState(pack2_, dt);
-        if (kernelCorrection_ == 2 || asMeanField_) correctionPass();
+        // (the mean f^n only while the artificial-stress loop runs: some particle in tension)
+        if (kernelCorrection_ == 2 || (asMeanField_ && nTensile_ > 0)) correctionPass();
         dispatchInteractions();
         if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
     }
