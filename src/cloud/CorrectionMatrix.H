@@ -10,7 +10,8 @@ Description
     is conserved; a linear stress field then has the exact divergence also
     where the support is cut (free surfaces), where the uncorrected sum gives
     about half of it. B_i^-1 is the identity where B is nearly singular (a
-    particle with too few neighbours), as in correctGradient.
+    particle with too few neighbours); the pair loop's own correction of the
+    velocity gradient (`yes`) uses the same inverse.
 
     The matrices need the whole neighbourhood before the pair loop, so they
     take a pass of their own: one sweep of the pairs inside the support with
@@ -32,8 +33,8 @@ Description
 
 namespace sgf {
 
-/// B^-1 of a symmetric B (2-D: the in-plane block), or the identity where det B is below the
-/// floor of correctGradient.
+/// B^-1 of a symmetric B (2-D: the in-plane block), or the identity where det B is below a floor
+/// (B ~ I inside the body; det -> 0 at a lone particle).
 template <int D>
 inline SymmTensor inverseCorrection(const SymmTensor& B) {
     if constexpr (D == 2) {

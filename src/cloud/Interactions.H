@@ -29,6 +29,7 @@ Description
     branch per rejected candidate), then the pairs are summed. Neighbour data
     come from one packed record per particle (PackedState.H).
 \*---------------------------------------------------------------------------*/
+#include "cloud/CorrectionMatrix.H"
 #include "cloud/PackedState.H"
 #include "particles/NeighbourList.H"
 #include "particles/ParticleFields.H"
@@ -118,37 +119,16 @@ inline std::vector<long> splitByCost(const std::vector<double>& prefix, const st
     return r;
 }
 
-/// L <- L B^-1 for the kernel gradient correction; B is left alone (L unchanged) where it is
-/// nearly singular (a particle with too few neighbours to span the space).
+/// L <- L B^-1 in the first D rows and columns (B^-1 from inverseCorrection, CorrectionMatrix.H:
+/// the identity where B is nearly singular, so L is then left as it is).
 template <int D>
-inline void correctGradient(double (&L)[3][3], const double (&B)[3][3]) {
-    if constexpr (D == 2) {
-        const double det = B[0][0] * B[1][1] - B[0][1] * B[1][0];
-        if (!(det > 0.05)) return; // B ~ I inside the body; det -> 0 at a lone particle
-        const double i00 = B[1][1] / det, i01 = -B[0][1] / det, i10 = -B[1][0] / det, i11 = B[0][0] / det;
-        for (int a = 0; a < 2; ++a) {
-            const double l0 = L[a][0], l1 = L[a][1];
-            L[a][0] = l0 * i00 + l1 * i10;
-            L[a][1] = l0 * i01 + l1 * i11;
-        }
-    } else {
-        const double c00 = B[1][1] * B[2][2] - B[1][2] * B[2][1], c01 = B[1][2] * B[2][0] - B[1][0] * B[2][2],
-                     c02 = B[1][0] * B[2][1] - B[1][1] * B[2][0];
-        const double det = B[0][0] * c00 + B[0][1] * c01 + B[0][2] * c02;
-        if (!(det > 0.02)) return;
-        double inv[3][3];
-        inv[0][0] = c00 / det; inv[1][0] = c01 / det; inv[2][0] = c02 / det;
-        inv[0][1] = (B[0][2] * B[2][1] - B[0][1] * B[2][2]) / det;
-        inv[1][1] = (B[0][0] * B[2][2] - B[0][2] * B[2][0]) / det;
-        inv[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
-        inv[0][2] = (B[0][1] * B[1][2] - B[0][2] * B[1][1]) / det;
-        inv[1][2] = (B[0][2] * B[1][0] - B[0][0] * B[1][2]) / det;
-        inv[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
-        for (int a = 0; a < 3; ++a) {
-            const double l0 = L[a][0], l1 = L[a][1], l2 = L[a][2];
-            for (int b = 0; b < 3; ++b) L[a][b] = l0 * inv[0][b] + l1 * inv[1][b] + l2 * inv[2][b];
-        }
-    }
+inline void multiplyByInverse(double (&L)[3][3], const SymmTensor& Binv) {
+    double out[3][3] = {};
+    for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c)
+            for (int q = 0; q < D; ++q) out[r][c] += L[r][q] * Binv(q, c);
+    for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) L[r][c] = out[r][c];
 }
 
 /// K: the kernel gradient correction, 0 none, 1 the velocity gradient, 2 also the momentum equation.
@@ -201,12 +181,16 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                 const double F = kernelF(r2);
                 double vjx = b.vx, vjy = b.vy, vjz = 0.0, rhoj = b.rho, cj = b.c, vol = b.vol;
                 if constexpr (D == 3) vjz = b.vz;
-                // P_i + P_j (a ghost's P_j is set below); with K == 2 the stress term is apart
-                double Sxx = a.Pxx + b.Pxx, Sxy = a.Pxy + b.Pxy, Syy = a.Pyy + b.Pyy;
-                double Sxz = 0, Syz = 0, Szz = 0;
-                if constexpr (D == 3) { Sxz = a.Pxz + b.Pxz; Syz = a.Pyz + b.Pyz; Szz = a.Pzz + b.Pzz; }
+                // S = P_i + P_j (a ghost's P_j is set below), plus the stabilising terms; with
+                // K == 2 the stress term is apart (P_i B_i^-1 + P_j B_j^-1) and S starts at zero
+                double Sxx = 0, Sxy = 0, Syy = 0, Sxz = 0, Syz = 0, Szz = 0;
                 SymmTensor Pj, Bj;
-                if constexpr (K == 2) { Pj = b.P(); Bj = in.Binv[j]; }
+                if constexpr (K == 2) {
+                    Pj = b.P(); Bj = in.Binv[j];
+                } else {
+                    Sxx = a.Pxx + b.Pxx; Sxy = a.Pxy + b.Pxy; Syy = a.Pyy + b.Pyy;
+                    if constexpr (D == 3) { Sxz = a.Pxz + b.Pxz; Syz = a.Pyz + b.Pyz; Szz = a.Pzz + b.Pzz; }
+                }
                 SymmTensor Rj; // artificial stress of j (a ghost's is set below)
                 if constexpr (AS) Rj = in.R[j];
                 if constexpr (Ghost || Repulsive) {
@@ -229,14 +213,16 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                             rhoj = a.rho; cj = a.c; vol = b.m / a.rho;
                             const SymmTensor Pi = a.P();
                             const SymmTensor Pj_ = w.noSlip ? Pi : mirror(Pi, n);
-                            Sxx = Pi.xx + Pj_.xx; Sxy = Pi.xy + Pj_.xy; Syy = Pi.yy + Pj_.yy;
-                            if constexpr (D == 3) { Sxz = Pi.xz + Pj_.xz; Syz = Pi.yz + Pj_.yz; Szz = Pi.zz + Pj_.zz; }
+                            if constexpr (K == 2) {
+                                Pj = Pj_; Bj = w.noSlip ? Bi : mirror(Bi, n);
+                            } else {
+                                Sxx = Pi.xx + Pj_.xx; Sxy = Pi.xy + Pj_.xy; Syy = Pi.yy + Pj_.yy;
+                                if constexpr (D == 3) { Sxz = Pi.xz + Pj_.xz; Syz = Pi.yz + Pj_.yz; Szz = Pi.zz + Pj_.zz; }
+                            }
                             if constexpr (AS) Rj = w.noSlip ? in.R[i] : mirror(in.R[i], n);
-                            if constexpr (K == 2) { Pj = Pj_; Bj = w.noSlip ? Bi : mirror(Bi, n); }
                         }
                     }
                 }
-                if constexpr (K == 2) { Sxx = Sxy = Syy = Sxz = Syz = Szz = 0.0; } // stabilisation only
                 if constexpr (AS) {
                     const SymmTensor& Ri = in.R[i];
                     double fn = (*in.artificialStressF)(r2);
@@ -287,21 +273,10 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
                     Lzx -= vol * vz * gx; Lzy -= vol * vz * gy; Lzz -= vol * vz * gz;
                 }
             }
-            if constexpr (K == 2) {
-                const double l[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
-                const double b[3][3] = {{Bi.xx, Bi.xy, Bi.xz}, {Bi.xy, Bi.yy, Bi.yz}, {Bi.xz, Bi.yz, Bi.zz}};
-                double L[3][3] = {};
-                for (int r = 0; r < D; ++r)
-                    for (int c = 0; c < D; ++c)
-                        for (int q = 0; q < D; ++q) L[r][c] += l[r][q] * b[q][c];
-                Lxx = L[0][0]; Lxy = L[0][1]; Lxz = L[0][2];
-                Lyx = L[1][0]; Lyy = L[1][1]; Lyz = L[1][2];
-                Lzx = L[2][0]; Lzy = L[2][1]; Lzz = L[2][2];
-            }
-            if constexpr (K == 1) {
+            if constexpr (K > 0) { // L B^-1: B from this loop (K == 1) or from the pass before it
                 double L[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
-                const double B[3][3] = {{Bxx, Bxy, Bxz}, {Bxy, Byy, Byz}, {Bxz, Byz, Bzz}};
-                correctGradient<D>(L, B);
+                if constexpr (K == 2) multiplyByInverse<D>(L, Bi);
+                else multiplyByInverse<D>(L, inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
                 Lxx = L[0][0]; Lxy = L[0][1]; Lxz = L[0][2];
                 Lyx = L[1][0]; Lyy = L[1][1]; Lyz = L[1][2];
                 Lzx = L[2][0]; Lzy = L[2][1]; Lzz = L[2][2];

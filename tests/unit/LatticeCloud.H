@@ -41,4 +41,17 @@ Lattice lattice2D(int nx, int ny, double dx, double rho, Velocity u, const Vec3&
     return b;
 }
 
+/// constant/cloudProperties of a linear-elastic solid for a lattice (material "solid": rho 1000,
+/// E 1e6, nu 0.3), cubic spline h = 1.2 dx, leap-frog, no viscosity, with `extra` appended.
+inline std::string elasticProps(const std::string& extra = "") {
+    return "kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
+           "artificialViscosity { type none; }\n"
+           "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n" + extra;
+}
+
+/// The cloud of a lattice with elasticProps(extra); `source` names the text in error messages.
+inline SphCloud elasticCloud(const Lattice& lat, const std::string& extra, const std::string& source = "<string>") {
+    return SphCloud("soil", Dictionary::fromString(elasticProps(extra), source), lat.geom, lat.soil, nullptr);
+}
+
 } // namespace sgf::test

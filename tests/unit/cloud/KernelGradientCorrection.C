@@ -103,12 +103,7 @@ StripResult strip(const std::string& correction, int dim = 2) {
     std::vector<SymmTensor> S;
     for (const Vec3& x : lat.soil.positions) S.push_back({0, 0, 0, k * x.y, 0, 0});
     lat.soil.symmTensorFields = {{"sigma", S}};
-    const auto props = Dictionary::fromString(
-        "kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
-        "artificialViscosity { type none; }\n"
-        "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
-        "kernelGradientCorrection " + correction + ";");
-    SphCloud c("soil", props, lat.geom, lat.soil, nullptr);
+    SphCloud c = test::elasticCloud(lat, "kernelGradientCorrection " + correction + ";");
     c.computeRates();
     const auto& f = c.fields();
     StripResult r;
@@ -156,16 +151,13 @@ TEST(KernelGradientCorrection, FullCorrectsTheStressDivergenceAtFreeSurfaces3D) 
 
 TEST(KernelGradientCorrection, UnknownModeListsTheChoices) {
     auto lat = test::lattice2D(4, 4, 0.01, 1000, [](const Vec3&) { return Vec3{}; });
-    const auto props = Dictionary::fromString(
-        "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-        "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
-        "kernelGradientCorrection fulll;", "cloudProperties");
     try {
-        SphCloud c("soil", props, lat.geom, lat.soil, nullptr);
+        test::elasticCloud(lat, "kernelGradientCorrection fulll;", "cloudProperties");
         FAIL() << "no error";
     } catch (const InputError& e) {
         const std::string w = e.what();
-        EXPECT_NE(w.find("cloudProperties"), std::string::npos) << w;
+        EXPECT_NE(w.find("cloudProperties:4"), std::string::npos) << w; // file and line
+        EXPECT_NE(w.find("'kernelGradientCorrection'"), std::string::npos) << w;
         EXPECT_NE(w.find("did you mean 'full'"), std::string::npos) << w;
         EXPECT_NE(w.find("yes"), std::string::npos) << w;
     }

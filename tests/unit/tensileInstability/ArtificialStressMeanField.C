@@ -15,12 +15,7 @@ namespace {
 const double dx = 0.01, rho = 1000;
 
 SphCloud makeCloud(const test::Lattice& lat, const std::string& tensile) {
-    const auto props = Dictionary::fromString(
-        "kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
-        "artificialViscosity { type none; }\n"
-        "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
-        "kernelGradientCorrection full;\n" + tensile);
-    return SphCloud("soil", props, lat.geom, lat.soil, nullptr);
+    return test::elasticCloud(lat, "kernelGradientCorrection full;\n" + tensile);
 }
 
 /// dv/dt of every particle of a 30 x 30 patch with sigma_yy = k (1 + y / 0.3) (tension, linear)
