@@ -10,8 +10,9 @@ Description
     is conserved; a linear stress field then has the exact divergence also
     where the support is cut (free surfaces), where the uncorrected sum gives
     about half of it. B_i^-1 is the identity where B is nearly singular (a
-    particle with too few neighbours); the pair loop's own correction of the
-    velocity gradient (`yes`) uses the same inverse.
+    particle with too few neighbours), and drawn towards I where it is large
+    (limitCorrection); the pair loop's own correction of the velocity gradient
+    (`yes`) uses the same inverse, without the limit.
 
     The matrices need the whole neighbourhood before the pair loop, so they
     take a pass of their own: one sweep of the pairs inside the support with
@@ -28,6 +29,8 @@ Description
 #include "particles/ParticleFields.H"
 #include "submodels/kernels/Kernel.H"
 
+#include <algorithm>
+#include <cmath>
 #include <omp.h>
 #include <vector>
 
@@ -49,6 +52,25 @@ inline SymmTensor inverseCorrection(const SymmTensor& B) {
         return {c00 / det, c01 / det, c02 / det, (B.xx * B.zz - B.xz * B.xz) / det,
                 (B.xz * B.xy - B.xx * B.yz) / det, (B.xx * B.yy - B.xy * B.xy) / det};
     }
+}
+
+/// Largest absolute row sum of a symmetric tensor (a Gershgorin bound of its eigenvalues).
+inline double rowSumBound(const SymmTensor& B) {
+    return std::max({std::abs(B.xx) + std::abs(B.xy) + std::abs(B.xz), std::abs(B.xy) + std::abs(B.yy) + std::abs(B.yz),
+                     std::abs(B.xz) + std::abs(B.yz) + std::abs(B.zz)});
+}
+
+/// The corrected momentum equation multiplies a particle's stress force by B^-1: where the support
+/// is nearly empty (a particle thrown off the body) B^-1 grows without bound and, in a collapse,
+/// made the step unstable. B^-1 is drawn towards I so that its row-sum bound is at most
+/// `maxCorrection` (4: a free surface gives about 1.5, a corner about 2, which stay as they are).
+constexpr double maxCorrection = 4.0;
+inline SymmTensor limitCorrection(const SymmTensor& Binv) {
+    const double lambda = rowSumBound(Binv);
+    if (!(lambda > maxCorrection)) return Binv;
+    const double s = (maxCorrection - 1.0) / (lambda - 1.0);
+    const SymmTensor I = SymmTensor::identity();
+    return I + s * (Binv - I);
 }
 
 /// Binv[i] for the soil particles of each thread range; `repulsiveWall[w]` marks the walls whose
@@ -85,7 +107,7 @@ void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticl
                 Bxx += s * rx * rx; Bxy += s * rx * ry; Byy += s * ry * ry;
                 if constexpr (D == 3) { Bxz += s * rx * rz; Byz += s * ry * rz; Bzz += s * rz * rz; }
             }
-            Binv[i] = inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz});
+            Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
             const double trB = Bxx + Byy + Bzz;
             if (asMean) (*asMean)[i] = trB > 0 ? trC / trB : 0.0;
         }

@@ -684,9 +684,17 @@ void SphCloud::evolve(double dt) {
 double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
     double cMax = 0, aMax = 0;
     const long n = static_cast<long>(f_.nSoil);
+    // the corrected momentum equation stiffens a particle by up to the largest eigenvalue of
+    // B^-1 (> 1 at free surfaces): its signal speed grows by the square root of it (Gershgorin
+    // bound, the largest absolute row sum)
+    const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
 #pragma omp parallel for reduction(max : cMax, aMax) schedule(static)
     for (long i = 0; i < n; ++i) {
-        cMax = std::max(cMax, soundSpeed_[f_.material[i]] + mag(f_.v[i]));
+        double c = soundSpeed_[f_.material[i]] + mag(f_.v[i]);
+        if (corrected) {
+            c *= std::sqrt(std::max(rowSumBound(Binv_[i]), 1.0));
+        }
+        cMax = std::max(cMax, c);
         aMax = std::max(aMax, mag(f_.dvdt[i]));
     }
     const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;

@@ -70,7 +70,8 @@ public:
     void setWallTime(double t);
     /// One step of the selected integrator.
     void evolve(double dt);
-    /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); `limiter` says which.
+    /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); with `kernelGradientCorrection
+    /// full` c is scaled by sqrt(lambda_max(B^-1)) per particle. `limiter` says which.
     double stableDeltaT(double courant, std::string& limiter) const;
 
     // ---- IntegrableSystem ----

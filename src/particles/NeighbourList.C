@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
+#include <sstream>
+#include <stdexcept>
 
 namespace sgf {
 
@@ -32,6 +34,20 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (const auto& p : x)
         for (int d = 0; d < D; ++d) { lo[d] = std::min(lo[d], p[d]); hi[d] = std::max(hi[d], p[d]); }
+    // a run gone unstable throws particles far away (or to NaN): a clear error instead of a grid
+    // that does not fit in memory
+    double cells = 1;
+    for (int d = 0; d < D; ++d) cells *= std::isfinite(hi[d] - lo[d]) ? (hi[d] - lo[d]) / rc + 1 : 1e300;
+    if (!(cells <= std::max(1e7, 64.0 * static_cast<double>(n)))) {
+        std::ostringstream m;
+        m << "neighbour search: the particles spread over (";
+        for (int d = 0; d < D; ++d) m << (d ? " " : "") << lo[d];
+        m << ") ... (";
+        for (int d = 0; d < D; ++d) m << (d ? " " : "") << hi[d];
+        m << "), or a position is not finite: the run has become unstable. Reduce deltaT, or use "
+          << "adjustTimeStep yes with maxCo <= 0.3 (system/controlDict)";
+        throw std::runtime_error(m.str());
+    }
     long nc[3] = {1, 1, 1};
     for (int d = 0; d < D; ++d) nc[d] = std::max(1L, static_cast<long>((hi[d] - lo[d]) / rc) + 1);
     const long nCells = nc[0] * nc[1] * nc[2];

@@ -162,3 +162,24 @@ TEST(KernelGradientCorrection, UnknownModeListsTheChoices) {
         EXPECT_NE(w.find("yes"), std::string::npos) << w;
     }
 }
+
+TEST(KernelGradientCorrection, FullLimitsTheCorrectionAndShortensTheStableStep) {
+    // B^-1 of a particle with a nearly empty support is drawn towards I (row sum 4 at most)
+    const SymmTensor big = limitCorrection({10, 0, 0, 1, 0, 1});
+    EXPECT_NEAR(rowSumBound(big), maxCorrection, 1e-12);
+    EXPECT_NEAR(big.yy, 1.0, 1e-12);
+    const SymmTensor surface{1.4, 0.1, 0, 1.1, 0, 1};
+    EXPECT_EQ(limitCorrection(surface).xx, surface.xx); // an ordinary free surface is left alone
+    // the signal speed of a corrected particle grows by sqrt(lambda_max(B^-1)): a free patch's
+    // stable step is shorter with `full`, by at most 1/sqrt(maxCorrection)
+    auto lat = test::lattice2D(8, 8, 0.01, 1000, [](const Vec3&) { return Vec3{}; });
+    SphCloud yes = test::elasticCloud(lat, "kernelGradientCorrection yes;");
+    SphCloud full = test::elasticCloud(lat, "kernelGradientCorrection full;");
+    yes.computeRates();
+    full.computeRates();
+    std::string limiter;
+    const double ratio = full.stableDeltaT(0.3, limiter) / yes.stableDeltaT(0.3, limiter);
+    EXPECT_EQ(limiter, "Courant");
+    EXPECT_LT(ratio, 0.95);
+    EXPECT_GE(ratio, 1 / std::sqrt(maxCorrection) - 1e-12);
+}
