@@ -19,7 +19,8 @@ Usage (constant/cloudProperties)
     boundaries { floor { type ghostParticles; } gate { type ghostParticles; removeAt 0.1; } }
     tensileInstability { type artificialStress; epsilon 0.3; n 4; }   // optional; default none
     kernelGradientCorrection yes;  // strain rate and spin exact for linear fields (Bonet & Lok 1999); default no
-                                   // full: also the stress divergence (CorrectionMatrix.H)
+                                   // full: also the stress divergence (CorrectionMatrix.H);
+                                   // its stable step is shorter (stableDeltaT)
 \*---------------------------------------------------------------------------*/
 #include "cloud/CorrectionMatrix.H"
 #include "cloud/Interactions.H"
