@@ -32,13 +32,17 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
     const std::size_t n = x.size();
     const double rc = cutoff_ + skin_, rc2 = rc * rc;
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    bool finite = true;
     for (const auto& p : x)
-        for (int d = 0; d < D; ++d) { lo[d] = std::min(lo[d], p[d]); hi[d] = std::max(hi[d], p[d]); }
+        for (int d = 0; d < D; ++d) {
+            lo[d] = std::min(lo[d], p[d]); hi[d] = std::max(hi[d], p[d]);
+            finite = finite && std::isfinite(p[d]);
+        }
     // a run gone unstable throws particles far away (or to NaN): a clear error instead of a grid
     // that does not fit in memory
     double cells = 1;
     for (int d = 0; d < D; ++d) cells *= std::isfinite(hi[d] - lo[d]) ? (hi[d] - lo[d]) / rc + 1 : 1e300;
-    if (!(cells <= std::max(1e7, 64.0 * static_cast<double>(n)))) {
+    if (!finite || !(cells <= std::max(1e7, 64.0 * static_cast<double>(n)))) {
         std::ostringstream m;
         m << "neighbour search: the particles spread over (";
         for (int d = 0; d < D; ++d) m << (d ? " " : "") << lo[d];

@@ -1,6 +1,7 @@
 // The cell-linked list gives exactly the brute-force candidate lists, in 2-D and 3-D.
 #include "particles/NeighbourList.H"
 
+#include <cmath>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -39,4 +40,20 @@ TEST(NeighbourSearch, RebuildOnlyAfterHalfSkin) {
     EXPECT_FALSE(nl.needsRebuild(x, x.size()));
     x[10].x += 0.0002; // now beyond skin/2
     EXPECT_TRUE(nl.needsRebuild(x, x.size()));
+}
+
+TEST(NeighbourSearch, AnUnstableRunGivesAClearErrorNotAHugeGrid) {
+    // a particle thrown 1e9 supports away (or to NaN) by a run gone unstable
+    for (double far : {1e9, std::nan("")}) {
+        std::vector<sgf::Vec3> x = {{0, 0, 0}, {0.01, 0, 0}, {far, 0.02, 0}};
+        sgf::NeighbourList nl;
+        try {
+            nl.build(x, x.size(), 0.05, 0.02, 2);
+            FAIL() << "no error";
+        } catch (const std::runtime_error& e) {
+            const std::string w = e.what();
+            EXPECT_NE(w.find("unstable"), std::string::npos) << w;
+            EXPECT_NE(w.find("deltaT"), std::string::npos) << w;
+        }
+    }
 }
