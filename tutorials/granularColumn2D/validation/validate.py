@@ -5,6 +5,9 @@ References (cases.md A.1, A.2):
   * Lube et al. (2005) as the study's Eq. 2-23: (d_inf - d_i)/d_i = 1.6 a for a < 1.8  -> 0.360 m for a = 0.5
   * Lube et al. (2005) as quoted by Lagree, Staron & Popinet (2011): 1.2 a          -> 0.320 m
   * an undisturbed region (epsilonP = 0) stays at the initial height when a < 1.8 (Lube 2005; Bui 2008)
+Two run-outs are measured: the tip of the continuous deposit (as the study does; a sheet a few
+particles thick whose length grows as the spacing shrinks) and the toe, where the deposit is
+still 10 % of the initial height thick (the same at every spacing to 2 %; README).
 Writes validation/result.txt (one line) and validation/granularColumn2D.png.
 """
 import argparse
@@ -19,6 +22,7 @@ import sgfcase  # noqa: E402
 L0, H0 = 0.200, 0.100
 A = H0 / L0
 REF = {'Eq. 2-23 (1.6a)': L0 * (1 + 1.6 * A), 'Lagree 2011 (1.2a)': L0 * (1 + 1.2 * A)}
+TOE_FRACTION = 0.10      # the toe: the furthest point of the deposit at least 10 % of H0 thick
 EPS_UNDISTURBED = 1e-2   # accumulated plastic strain below 1 % counts as undisturbed (the release wave
                          # leaves ~1e-3 in the static wedge; the sheared band is > 0.1)
 
@@ -36,11 +40,13 @@ def analyse(dx_mm):
     crowd = np.array([len(n) - 1 for n in tree.query_ball_point(x[:, :2], 1.5 * dx)])
     front = x[crowd >= 2, 0].max() + 0.5 * dx
     front_any = x[:, 0].max() + 0.5 * dx
+    # the toe: the furthest particle whose top (y + dx/2) is at least TOE_FRACTION H0 above the floor
+    toe = {f: x[x[:, 1] + 0.5 * dx >= f * H0, 0].max() + 0.5 * dx for f in (0.05, TOE_FRACTION)}
     height = x[:, 1].max() + 0.5 * dx
     und = eps < EPS_UNDISTURBED
     und_top = x[und, 1].max() + 0.5 * dx if und.any() else 0.0
     und_right = x[und & (x[:, 1] > H0 - 2 * dx), 0].max() if (und & (x[:, 1] > H0 - 2 * dx)).any() else 0.0
-    res = dict(time=t[-1][0], n=len(x), front=front, front_any=front_any, height=height, und_frac=und.mean(),
+    res = dict(time=t[-1][0], n=len(x), front=front, front_any=front_any, toe=toe[TOE_FRACTION], toe5=toe[0.05], height=height, und_frac=und.mean(),
                und_top=und_top, und_right=und_right, wall=sgfcase.wall_time())
     return c, res
 
@@ -57,7 +63,8 @@ def plot(c, res, dx_mm, png):
     ax.plot([0, L0, L0], [H0, H0, 0], 'k--', lw=1, label='initial column')
     for (name, d), col in zip(REF.items(), ['r', 'm']):
         ax.axvline(d, color=col, ls=':', label='runout %s: %.3f m' % (name, d))
-    ax.axvline(res['front'], color='k', lw=1, label='SPH runout %.3f m' % res['front'])
+    ax.axvline(res['front'], color='k', lw=1, label='SPH tip of the deposit %.3f m' % res['front'])
+    ax.axvline(res['toe'], color='k', ls='--', lw=1, label='SPH toe (%.0f %% of H0 thick) %.3f m' % (100 * TOE_FRACTION, res['toe']))
     ax.set_aspect('equal')
     ax.set_xlim(-0.01, max(0.42, res['front'] + 0.02))
     ax.set_ylim(-0.005, 0.115)
@@ -77,12 +84,16 @@ def sweep_plot(path):
     rows = np.array([l.split() for l in open(path) if l.strip() and not l.startswith('#')], dtype=float)
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ref = REF['Eq. 2-23 (1.6a)']
-    ax.plot(rows[:, 5], 100 * np.abs(rows[:, 2] - ref) / ref, 'o-')
+    ax.plot(rows[:, 5], 100 * (rows[:, 2] - ref) / ref, 'o-', label='tip of the deposit')
+    if rows.shape[1] > 8:
+        ax.plot(rows[:, 5], 100 * (rows[:, 8] - ref) / ref, 's-', label='toe (%.0f %% of H0 thick)' % (100 * TOE_FRACTION))
     for r in rows:
-        ax.annotate('dx %g mm' % r[0], (r[5], 100 * abs(r[2] - ref) / ref), fontsize=8)
+        ax.annotate('dx %g mm' % r[0], (r[5], 100 * (r[2] - ref) / ref), fontsize=8)
+    ax.axhline(0, color='k', lw=0.5)
     ax.set_xscale('log')
     ax.set_xlabel('wall time [s] (2 cores)')
-    ax.set_ylabel('runout error vs Eq. 2-23 [%]')
+    ax.set_ylabel('run-out error vs Eq. 2-23 [%]')
+    ax.legend(fontsize=8)
     ax.set_title('granularColumn2D: speed against error')
     fig.tight_layout()
     fig.savefig('validation/speedError.png', dpi=130)
@@ -93,7 +104,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--dx', type=float, default=2.5, help='particle spacing [mm]')
     ap.add_argument('--sweep', help='plot a sweep file instead')
-    ap.add_argument('--tolerance', type=float, default=0.40, help='allowed relative runout error vs Eq. 2-23')
+    ap.add_argument('--tolerance', type=float, default=0.15, help='allowed relative error of the toe vs Eq. 2-23')
     a = ap.parse_args()
     if a.sweep:
         sweep_plot(a.sweep)
@@ -101,21 +112,32 @@ def main():
     c, r = analyse(a.dx)
     print('granularColumn2D at t = %g s, dx = %g mm, %d particles, wall time %.1f s' % (r['time'], a.dx, r['n'], r['wall']))
     for name, d in REF.items():
-        print('  runout %.4f m against %s %.4f m: error %+.1f %%' % (r['front'], name, d, 100 * (r['front'] - d) / d))
+        print('  runout (tip of the deposit) %.4f m against %s %.4f m: error %+.1f %%' % (r['front'], name, d, 100 * (r['front'] - d) / d))
+    for name, d in REF.items():
+        print('  runout (toe, %.0f %% of H0 thick) %.4f m against %s %.4f m: error %+.1f %%'
+              % (100 * TOE_FRACTION, r['toe'], name, d, 100 * (r['toe'] - d) / d))
+    print('  (toe at 5 %% of H0: %.4f m)' % r['toe5'])
     print('  (furthest single particle: %.4f m)' % r['front_any'])
     print('  deposit height %.4f m (initial %.3f m)' % (r['height'], H0))
     print('  undisturbed zone (epsilonP < %g): %.1f %% of the particles, top at %.4f m (initial height %.3f m),'
           ' reaching x = %.4f m along the top' % (EPS_UNDISTURBED, 100 * r['und_frac'], r['und_top'], H0, r['und_right']))
     ref = REF['Eq. 2-23 (1.6a)']
     with open('validation/result.txt', 'w') as f:
-        f.write('# dx_mm nParticles runout_m errEq223_pct errLagree_pct wall_s undisturbedFraction undisturbedTop_m\n')
-        f.write('%g %d %.5f %.2f %.2f %.2f %.4f %.5f\n' % (
+        f.write('# dx_mm nParticles runout_m errEq223_pct errLagree_pct wall_s undisturbedFraction undisturbedTop_m'
+                ' toe_m toeErrEq223_pct toe5_m\n')
+        f.write('%g %d %.5f %.2f %.2f %.2f %.4f %.5f %.5f %.2f %.5f\n' % (
             a.dx, r['n'], r['front'], 100 * (r['front'] - ref) / ref,
-            100 * (r['front'] - REF['Lagree 2011 (1.2a)']) / REF['Lagree 2011 (1.2a)'], r['wall'], r['und_frac'], r['und_top']))
+            100 * (r['front'] - REF['Lagree 2011 (1.2a)']) / REF['Lagree 2011 (1.2a)'], r['wall'], r['und_frac'], r['und_top'],
+            r['toe'], 100 * (r['toe'] - ref) / ref, r['toe5']))
     plot(c, r, a.dx, 'validation/granularColumn2D.png')
-    ok = abs(r['front'] - ref) / ref <= a.tolerance and r['und_frac'] > 0.05 and r['und_top'] >= H0 - 2.5e-3 * a.dx
-    print('  result: %s (runout within %.0f %% of Eq. 2-23 and an undisturbed zone reaching the initial height within 2.5 dx)'
-          % ('PASS' if ok else 'FAIL', 100 * a.tolerance))
+    # the undisturbed zone reaches the initial height within 2.5 dx, or 5 % of H0 at fine spacings:
+    # below 1.25 mm the top 3 mm next to the left wall yield (epsilonP 0.3-0.6) while moving less
+    # than 1 mm (README); the deposit itself keeps the initial height within 2.5 dx
+    und_tol = max(2.5e-3 * a.dx, 0.05 * H0)
+    ok = (abs(r['toe'] - ref) / ref <= a.tolerance and r['und_frac'] > 0.05 and r['und_top'] >= H0 - und_tol
+          and r['height'] >= H0 - 2.5e-3 * a.dx)
+    print('  result: %s (the toe within %.0f %% of Eq. 2-23, an undisturbed zone reaching the initial height within'
+          ' %.1f mm and the deposit keeping it within 2.5 dx)' % ('PASS' if ok else 'FAIL', 100 * a.tolerance, 1e3 * und_tol))
     return 0 if ok else 1
 
 
