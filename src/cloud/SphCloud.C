@@ -402,7 +402,7 @@ template <int D>
 void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
     const long nSoil = static_cast<long>(f_.nSoil), nReal = static_cast<long>(f_.nSoil + f_.nWall);
     pack.resize(f_.size());
-    forSoilRanges([&](int, long b, long e) {
+    forSoilRanges([&](int t, long b, long e) {
     for (long i = b; i < e; ++i) {
         PackedParticle<D>& p = pack[i];
         const double rho = f_.rho[i] + dt * f_.drhodt[i];
@@ -413,6 +413,15 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         p.vol = f_.m[i] / rho;
         p.c = soundSpeed_[f_.material[i]];
         p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
+    }
+    // walls, in even shares (the soil particle supplies the rest)
+    const long nWall = nReal - nSoil, T = static_cast<long>(ranges_.size()) - 1;
+    for (long i = nSoil + nWall * t / T; i < nSoil + nWall * (t + 1) / T; ++i) {
+        PackedParticle<D>& p = pack[i];
+        p = PackedParticle<D>{};
+        p.setPos(f_.x[i]);
+        p.setVel(f_.v[i]);
+        p.m = f_.m[i];
     }
     });
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
@@ -428,13 +437,6 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         for (long k : tensile) nTensile_ += k;
         for (std::size_t i = nReal; i < f_.size(); ++i)
             R_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(R_[f_.imageSource[i]]);
-    }
-    for (long i = nSoil; i < nReal; ++i) { // walls: the soil particle supplies the rest
-        PackedParticle<D>& p = pack[i];
-        p = PackedParticle<D>{};
-        p.setPos(f_.x[i]);
-        p.setVel(f_.v[i]);
-        p.m = f_.m[i];
     }
     for (std::size_t i = nReal; i < f_.size(); ++i) { // in order: images of images follow their sources
         const PackedParticle<D>& s = pack[f_.imageSource[i]];
@@ -564,18 +566,24 @@ void SphCloud::updateStressNoTimer(double dt) {
     });
 }
 
-void SphCloud::snapshotStress(StressSnapshot& snap) {
+void SphCloud::sizeSnapshot(StressSnapshot& snap) const {
     const std::size_t n = f_.nSoil;
     snap.sigma.resize(n);
     for (const auto& kv : f_.scalarState) snap.scalar[kv.first].resize(n);
     for (const auto& kv : f_.tensorState) snap.tensor[kv.first].resize(n);
-    forSoilRanges([&](int, long b, long e) {
-        std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, snap.sigma.begin() + b);
-        for (const auto& kv : f_.scalarState)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.scalar.at(kv.first).begin() + b);
-        for (const auto& kv : f_.tensorState)
-            std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.tensor.at(kv.first).begin() + b);
-    });
+}
+
+void SphCloud::copyToSnapshot(StressSnapshot& snap, long b, long e) const {
+    std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, snap.sigma.begin() + b);
+    for (const auto& kv : f_.scalarState)
+        std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.scalar.at(kv.first).begin() + b);
+    for (const auto& kv : f_.tensorState)
+        std::copy(kv.second.begin() + b, kv.second.begin() + e, snap.tensor.at(kv.first).begin() + b);
+}
+
+void SphCloud::snapshotStress(StressSnapshot& snap) {
+    sizeSnapshot(snap);
+    forSoilRanges([&](int, long b, long e) { copyToSnapshot(snap, b, e); });
 }
 
 void SphCloud::restoreStress(const StressSnapshot& snap) {
@@ -590,8 +598,17 @@ void SphCloud::restoreStress(const StressSnapshot& snap) {
 
 void SphCloud::predictStress(double dt) {
     Stopwatch sw(times_.constitutive);
-    snapshotStress(predicted0_);
-    updateStressNoTimer(dt);
+    // the snapshot and the update in one parallel region: each thread keeps and then updates
+    // its own range (a material's members of thread t lie in range t)
+    sizeSnapshot(predicted0_);
+    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
+    forSoilRanges([&](int t, long b, long e) {
+        copyToSnapshot(predicted0_, b, e);
+        const double a0 = now();
+        for (auto& m : materials_)
+            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
+        times_.constitutiveThreads[t] += now() - a0;
+    });
 }
 
 void SphCloud::unpredictStress() {
@@ -599,10 +616,13 @@ void SphCloud::unpredictStress() {
     restoreStress(predicted0_);
 }
 
-void SphCloud::drift(double dt) {
-    Stopwatch sw(times_.integration);
-    // walls first (prescribed motion), so the soil is kept out of where they are now
-    for (std::size_t k = 0; k < f_.nWall; ++k) {
+void SphCloud::moveWalls(double dt) {
+    // prescribed motion; a wall at rest is passed over once its particles have been set at rest
+    if (wallAtRest_.size() != wallParams_.size()) wallAtRest_.assign(wallParams_.size(), 0);
+    bool anyMoving = false;
+    for (std::size_t w = 0; w < wallParams_.size(); ++w)
+        anyMoving = anyMoving || !wallAtRest_[w] || wallParams_[w].rotates || mag2(wallParams_[w].velocity) > 0;
+    for (std::size_t k = 0; anyMoving && k < f_.nWall; ++k) {
         const std::size_t i = f_.nSoil + k;
         const WallPairParams& w = wallParams_[f_.material[i]];
         if (w.rotates) { // rigid rotation about the axis through `origin` by |omega| dt (Rodrigues)
@@ -616,19 +636,59 @@ void SphCloud::drift(double dt) {
             f_.v[i] = w.velocity;
         }
     }
-    for (std::size_t w = 0; w < wallParams_.size(); ++w)
+    for (std::size_t w = 0; w < wallParams_.size(); ++w) {
         if (mag2(wallParams_[w].velocity) > 0) guard_.translate(static_cast<int>(w), dt * wallParams_[w].velocity);
+        wallAtRest_[w] = !wallParams_[w].rotates && !(mag2(wallParams_[w].velocity) > 0);
+    }
+}
+
+long SphCloud::driftRange(double dt, long b, long e, bool guard) {
+    long h = 0;
+    for (long i = b; i < e; ++i) {
+        f_.x[i] += dt * f_.v[i];
+        if (guard) h += guard_.apply(f_.x[i], f_.v[i]);
+    }
+    return h;
+}
+
+void SphCloud::drift(double dt) {
+    Stopwatch sw(times_.integration);
+    moveWalls(dt); // walls first, so the soil is kept out of where they are now
     const bool guard = !guard_.planes().empty();
     std::vector<long> threadHits(ranges_.size(), 0);
+    forSoilRanges([&](int t, long b, long e) { threadHits[t] += driftRange(dt, b, e, guard); });
+    for (long h : threadHits) wallCorrections_ += h;
+}
+
+void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
+    // kick, updateStress and drift in one parallel region: every step of it is per particle, and
+    // each thread works on its own range (and its own members of each material), so the result
+    // is that of the three calls
+    const double t0 = now();
+    moveWalls(dtDrift);
+    const bool guard = !guard_.planes().empty();
+    std::vector<long> threadHits(ranges_.size(), 0);
+    double masterStress = 0, masterTotal = 0; // the split of the region between the two timers
+    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
     forSoilRanges([&](int t, long b, long e) {
-        long h = 0;
+        const double a0 = now();
         for (long i = b; i < e; ++i) {
-            f_.x[i] += dt * f_.v[i];
-            if (guard) h += guard_.apply(f_.x[i], f_.v[i]);
+            f_.v[i] += dtKick * f_.dvdt[i];
+            f_.rho[i] += dtKick * f_.drhodt[i];
         }
-        threadHits[t] += h;
+        const double a1 = now();
+        for (auto& m : materials_)
+            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dtKick);
+        const double a2 = now();
+        threadHits[t] += driftRange(dtDrift, b, e, guard);
+        if (t == 0) { masterStress = a2 - a1; masterTotal = now() - a0; }
+        times_.constitutiveThreads[t] += a2 - a1;
     });
     for (long h : threadHits) wallCorrections_ += h;
+    const double total = now() - t0;
+    const double stress = masterTotal > 0 ? total * masterStress / masterTotal : 0.0;
+    times_.constitutive += stress;
+    times_.integration += total - stress;
 }
 
 void SphCloud::saveState() {

@@ -57,6 +57,7 @@ struct CloudGeometry {
 struct PhaseTimes {
     double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
     std::vector<double> interactionThreads; ///< busy seconds of each thread in the pair loop
+    std::vector<double> constitutiveThreads; ///< busy seconds of each thread in the constitutive updates of the leap-frog
 };
 
 class SphCloud : public IntegrableSystem {
@@ -83,6 +84,7 @@ public:
     void kick(double dt) override;
     void updateStress(double dt) override;
     void drift(double dt) override;
+    void kickStressDrift(double dtKick, double dtDrift) override;
     void saveState() override;
     void restoreState() override;
     void keepMidpointStress() override;
@@ -194,6 +196,10 @@ private:
         std::map<std::string, std::vector<SymmTensor>> tensor;
     };
     void snapshotStress(StressSnapshot& snap);
+    void sizeSnapshot(StressSnapshot& snap) const;
+    void copyToSnapshot(StressSnapshot& snap, long b, long e) const;
+    void moveWalls(double dt);
+    long driftRange(double dt, long b, long e, bool guard);
     void restoreStress(const StressSnapshot& snap);
     void updateStressNoTimer(double dt);
     StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
@@ -204,6 +210,7 @@ private:
     int kernelCorrection_ = 0;          ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_;      ///< B^-1 per particle (kernelCorrection_ 2)
     std::vector<char> repulsiveWall_;   ///< per wall id
+    std::vector<char> wallAtRest_;      ///< per wall id: at rest, its particles already set so (drift skips them)
     std::vector<double> asMean_;        ///< mean f^n per particle (artificialStress removeMeanField)
     bool asMeanField_ = false;
     void correctionPass();

@@ -170,12 +170,19 @@ int run(int argc, char** argv) {
     if (cloud.nWallCorrections() > 0)
         std::printf("Soil particles put back out of a wall: %ld times (PenetrationGuard.H)\n",
                     cloud.nWallCorrections());
-    if (pt.interactionThreads.size() > 1) {
+    if (!pt.interactionThreads.empty()) {
         // a thread that works longer than the others is waited for: imbalance, or a slower core
         double mx = 0, sum = 0;
         std::printf("Pair loop busy per thread:");
         for (double b : pt.interactionThreads) { std::printf(" %.2f", b); mx = std::max(mx, b); sum += b; }
         std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.interactionThreads.size() / mx : 100.0);
+    }
+    if (!pt.constitutiveThreads.empty()) {
+        // (leap-frog: the prediction and the update; the ranges follow the pair loop's cost)
+        double mx = 0, sum = 0;
+        std::printf("Constitutive update busy per thread:");
+        for (double b : pt.constitutiveThreads) { std::printf(" %.2f", b); mx = std::max(mx, b); sum += b; }
+        std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.constitutiveThreads.size() / mx : 100.0);
     }
     std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), clock);
     return 0;

@@ -40,6 +40,13 @@ public:
     virtual void kick(double dt) = 0;         ///< v += a dt; rho += drho/dt dt
     virtual void updateStress(double dt) = 0; ///< constitutive update over dt with current rates
     virtual void drift(double dt) = 0;        ///< x += v dt (soil and moving walls)
+    /// kick(dtKick), updateStress(dtKick), drift(dtDrift) in one go: a system may do the three in
+    /// one pass over its particles (one parallel region instead of three; the same result)
+    virtual void kickStressDrift(double dtKick, double dtDrift) {
+        kick(dtKick);
+        updateStress(dtKick);
+        drift(dtDrift);
+    }
     virtual void saveState() = 0;             ///< remember v, rho, sigma, model state
     virtual void restoreState() = 0;          ///< back to the saved v, rho, sigma, model state (not x)
     /// Keep the current stress as the half-step stress of Eq. 3-59d (before restoreState).

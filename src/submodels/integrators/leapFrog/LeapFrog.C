@@ -20,9 +20,9 @@ public:
         if (dtPrev_ > 0) s.computeRatesAhead(0.5 * dtPrev_);
         else s.computeRates();
         const double dtKick = 0.5 * (dtPrev_ + dt);
-        s.kick(dtKick);                // n-1/2 -> n+1/2 (the first step: 0 -> 1/2)
-        s.updateStress(dtKick);
-        s.drift(dt);                   // x^n -> x^{n+1}
+        // v, rho: n-1/2 -> n+1/2 (the first step: 0 -> 1/2); sigma over the same interval;
+        // then x^n -> x^{n+1}
+        s.kickStressDrift(dtKick, dt);
         dtPrev_ = dt;
     }
     int evaluationsPerStep() const override { return 1; }
