@@ -258,15 +258,51 @@ void SphCloud::rebuildMembers() {
 
 void SphCloud::setRanges(std::vector<long> r) {
     ranges_ = std::move(r);
-    const std::size_t T = ranges_.size() - 1;
+    // the constitutive ranges start as these and then follow their own measured times
+    if (stressRanges_.size() != ranges_.size() || stressRanges_.back() != ranges_.back()) setStressRanges(ranges_);
+}
+
+void SphCloud::setStressRanges(std::vector<long> r) {
+    stressRanges_ = std::move(r);
+    const std::size_t T = stressRanges_.size() - 1;
     for (auto& m : materials_) {
         m.threadMembers.assign(T, {});
         std::size_t t = 0;
         for (int i : m.members) {
-            while (t + 1 < T && i >= ranges_[t + 1]) ++t;
+            while (t + 1 < T && i >= stressRanges_[t + 1]) ++t;
             m.threadMembers[t].push_back(i);
         }
     }
+    stressBusyAtBalance_ = times_.constitutiveThreads;
+}
+
+void SphCloud::rebalanceStress() {
+    // each thread's measured update time since the last balance, spread evenly over its range,
+    // gives a cost density; the new boundaries split that cost evenly (moved half way, so that
+    // noise in the times does not make them jump)
+    const std::size_t T = stressRanges_.size() - 1;
+    if (T < 2 || times_.constitutiveThreads.size() < T) return;
+    if (stressBusyAtBalance_.size() < T) { stressBusyAtBalance_ = times_.constitutiveThreads; return; }
+    std::vector<double> c(T);
+    double total = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+        c[t] = times_.constitutiveThreads[t] - stressBusyAtBalance_[t];
+        if (!(c[t] > 0) || stressRanges_[t + 1] <= stressRanges_[t]) return; // nothing measured yet
+        total += c[t];
+    }
+    if (total < 1e-3) return; // too little to go by
+    std::vector<long> r = stressRanges_;
+    std::size_t t = 0;
+    double below = 0; // cost of the ranges before t
+    for (std::size_t k = 1; k < T; ++k) {
+        const double target = total * static_cast<double>(k) / static_cast<double>(T);
+        while (t + 1 < T && below + c[t] < target) below += c[t++];
+        const double frac = (target - below) / c[t];
+        const long split = stressRanges_[t] + static_cast<long>(frac * static_cast<double>(stressRanges_[t + 1] - stressRanges_[t]));
+        r[k] = std::max(r[k - 1], (stressRanges_[k] + split) / 2);
+    }
+    if (r != stressRanges_) setStressRanges(std::move(r));
+    else stressBusyAtBalance_ = times_.constitutiveThreads;
 }
 
 void SphCloud::rebalance(bool measure) {
@@ -395,7 +431,10 @@ void SphCloud::computeRatesAhead(double dt) {
         if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
     }
     if (dt > 0) unpredictStress();
-    if (++evaluationsSinceBalance_ >= 16) rebalance(true); // follow the measured thread times
+    if (++evaluationsSinceBalance_ >= 16) { // follow the measured thread times
+        rebalance(true);
+        rebalanceStress();
+    }
 }
 
 template <int D>
@@ -559,10 +598,14 @@ void SphCloud::updateStressSplit(double dt, bool midpoint) {
 }
 
 void SphCloud::updateStressNoTimer(double dt) {
-    // each thread updates the particles of its own range (the ones its interaction loop wrote)
+    // each thread updates the particles of its constitutive range (stressRanges_: the pair-loop
+    // range it started as, moved to balance the update's measured cost)
+    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
     forSoilRanges([&](int t, long, long) {
+        const double a0 = now();
         for (auto& m : materials_)
             if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
+        times_.constitutiveThreads[t] += now() - a0;
     });
 }
 
@@ -599,11 +642,11 @@ void SphCloud::restoreStress(const StressSnapshot& snap) {
 void SphCloud::predictStress(double dt) {
     Stopwatch sw(times_.constitutive);
     // the snapshot and the update in one parallel region: each thread keeps and then updates
-    // its own range (a material's members of thread t lie in range t)
+    // the particles of its constitutive range (a material's members of thread t lie in it)
     sizeSnapshot(predicted0_);
     times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
-    forSoilRanges([&](int t, long b, long e) {
-        copyToSnapshot(predicted0_, b, e);
+    forSoilRanges([&](int t, long, long) {
+        copyToSnapshot(predicted0_, stressRanges_[t], stressRanges_[t + 1]); // the particles this thread updates
         const double a0 = now();
         for (auto& m : materials_)
             if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
@@ -661,9 +704,10 @@ void SphCloud::drift(double dt) {
 }
 
 void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
-    // kick, updateStress and drift in one parallel region: every step of it is per particle, and
-    // each thread works on its own range (and its own members of each material), so the result
-    // is that of the three calls
+    // kick, updateStress and drift in one parallel region: every step of it is per particle, so
+    // the result is that of the three calls. The kick and drift (v, rho, x) work on the thread's
+    // pair-loop range and the update (sigma and the model state, from the rates) on its
+    // constitutive range: different fields, so the two ranges need not agree
     const double t0 = now();
     moveWalls(dtDrift);
     const bool guard = !guard_.planes().empty();

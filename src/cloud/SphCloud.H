@@ -136,11 +136,13 @@ private:
         std::string name;
         std::unique_ptr<ConstitutiveModel> model;
         std::vector<int> members;
-        std::vector<std::vector<int>> threadMembers; ///< members split by ranges_
+        std::vector<std::vector<int>> threadMembers; ///< members split by stressRanges_
     };
     /// Run body(begin, end) on each thread's soil range (ranges_), in one parallel region.
     template <class Body> void forSoilRanges(Body&& body);
     void setRanges(std::vector<long> r);
+    void setStressRanges(std::vector<long> r);
+    void rebalanceStress();
     void predictStress(double dt);
     void unpredictStress();
     void setupMaterials(const Dictionary& props);
@@ -185,6 +187,10 @@ private:
     std::vector<double> costPrefix_;    ///< modelled pair work per centre (prefix sums)
     std::vector<double> threadScale_;   ///< measured cost per modelled unit, per thread
     std::vector<double> busyAtBalance_; ///< thread busy times at the last balance
+    /// soil indices per thread for the constitutive update: contiguous like ranges_, but balanced
+    /// by the update's own measured times (its cost lies in the yielding particles, not in the pairs)
+    std::vector<long> stressRanges_;
+    std::vector<double> stressBusyAtBalance_;
     int evaluationsSinceBalance_ = 0;
     void rebalance(bool measure);
     std::vector<PackedParticle<2>> pack2_;
