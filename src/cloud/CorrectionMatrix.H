@@ -74,12 +74,14 @@ inline SymmTensor limitCorrection(const SymmTensor& Binv) {
 }
 
 /// Binv[i] for the soil particles of each thread range; `repulsiveWall[w]` marks the walls whose
-/// particles do not count. With asF (the f^n table) also asMean[i] = c_i.
+/// particles do not count. With asF (the f^n table) also asMean[i] = c_i. Without `inverse` only
+/// asMean is made (it needs tr B alone: the mean-field artificial stress without `full`).
 template <int D>
 void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticle<D>>& p, const NeighbourList& nl,
                         const std::vector<long>& ranges, const KernelTable& kernelF,
                         const std::vector<char>& repulsiveWall, std::vector<SymmTensor>& Binv,
-                        const KernelTable* asF = nullptr, std::vector<double>* asMean = nullptr) {
+                        const KernelTable* asF = nullptr, std::vector<double>* asMean = nullptr,
+                        bool inverse = true) {
     const int nSoil = static_cast<int>(f.nSoil), wallEnd = static_cast<int>(f.nSoil + f.nWall);
     const auto& off = nl.offsets();
     const int* cand = nl.candidates().data();
@@ -104,10 +106,11 @@ void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticl
                 }
                 const double s = -vol * kernelF(r2); // -vol r (x) F r
                 if (asF) trC += s * r2 * (*asF)(r2);
+                if (!inverse) { Bxx += s * r2; continue; } // tr B only
                 Bxx += s * rx * rx; Bxy += s * rx * ry; Byy += s * ry * ry;
                 if constexpr (D == 3) { Bxz += s * rx * rz; Byz += s * ry * rz; Bzz += s * rz * rz; }
             }
-            Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
+            if (inverse) Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
             const double trB = Bxx + Byy + Bzz;
             if (asMean) (*asMean)[i] = trB > 0 ? trC / trB : 0.0;
         }

@@ -490,7 +490,8 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
 
 void SphCloud::correctionPass() {
     // B^-1 (kernelGradientCorrection full) and the mean f^n (artificialStress removeMeanField)
-    Binv_.resize(f_.size());
+    const bool inverse = kernelCorrection_ == 2; // else the mean f^n alone
+    if (inverse) Binv_.resize(f_.size());
     asMean_.resize(asMeanField_ ? f_.size() : 0);
     if (repulsiveWall_.size() != wallParams_.size()) {
         repulsiveWall_.assign(wallParams_.size(), 0);
@@ -499,10 +500,10 @@ void SphCloud::correctionPass() {
     }
     const KernelTable* asF = asMeanField_ ? &artificialStressF_ : nullptr;
     std::vector<double>* mean = asMeanField_ ? &asMean_ : nullptr;
-    if (geom_.dim == 3) correctionMatrices<3>(f_, pack3_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean);
-    else correctionMatrices<2>(f_, pack2_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean);
+    if (geom_.dim == 3) correctionMatrices<3>(f_, pack3_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
+    else correctionMatrices<2>(f_, pack2_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
     for (std::size_t i = f_.nSoil + f_.nWall; i < f_.size(); ++i) { // in order, as the records
-        Binv_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(Binv_[f_.imageSource[i]]);
+        if (inverse) Binv_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(Binv_[f_.imageSource[i]]);
         if (mean) asMean_[i] = asMean_[f_.imageSource[i]];
     }
 }
