@@ -556,14 +556,28 @@ std::string SphCloud::loopVariant() const {
     return s.str();
 }
 
+void SphCloud::kickRange(double dt, long b, long e) {
+    for (long i = b; i < e; ++i) {
+        f_.v[i] += dt * f_.dvdt[i];
+        f_.rho[i] += dt * f_.drhodt[i];
+    }
+}
+
+void SphCloud::updateThreadStress(int t, double dt) {
+    // thread t's members of each material (its constitutive range), timed for the balance
+    const double a0 = now();
+    for (auto& m : materials_)
+        if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
+    times_.constitutiveThreads[t] += now() - a0;
+}
+
+void SphCloud::sizeStressTimers() {
+    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
+}
+
 void SphCloud::kick(double dt) {
     Stopwatch sw(times_.integration);
-    forSoilRanges([&](int, long b, long e) {
-        for (long i = b; i < e; ++i) {
-            f_.v[i] += dt * f_.dvdt[i];
-            f_.rho[i] += dt * f_.drhodt[i];
-        }
-    });
+    forSoilRanges([&](int, long b, long e) { kickRange(dt, b, e); });
 }
 
 void SphCloud::updateStress(double dt) {
@@ -601,13 +615,8 @@ void SphCloud::updateStressSplit(double dt, bool midpoint) {
 void SphCloud::updateStressNoTimer(double dt) {
     // each thread updates the particles of its constitutive range (stressRanges_: the pair-loop
     // range it started as, moved to balance the update's measured cost)
-    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
-    forSoilRanges([&](int t, long, long) {
-        const double a0 = now();
-        for (auto& m : materials_)
-            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
-        times_.constitutiveThreads[t] += now() - a0;
-    });
+    sizeStressTimers();
+    forSoilRanges([&](int t, long, long) { updateThreadStress(t, dt); });
 }
 
 void SphCloud::sizeSnapshot(StressSnapshot& snap) const {
@@ -645,13 +654,10 @@ void SphCloud::predictStress(double dt) {
     // the snapshot and the update in one parallel region: each thread keeps and then updates
     // the particles of its constitutive range (a material's members of thread t lie in it)
     sizeSnapshot(predicted0_);
-    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
+    sizeStressTimers();
     forSoilRanges([&](int t, long, long) {
         copyToSnapshot(predicted0_, stressRanges_[t], stressRanges_[t + 1]); // the particles this thread updates
-        const double a0 = now();
-        for (auto& m : materials_)
-            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
-        times_.constitutiveThreads[t] += now() - a0;
+        updateThreadStress(t, dt);
     });
 }
 
@@ -714,20 +720,15 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     const bool guard = !guard_.planes().empty();
     std::vector<long> threadHits(ranges_.size(), 0);
     double masterStress = 0, masterTotal = 0; // the split of the region between the two timers
-    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
+    sizeStressTimers();
     forSoilRanges([&](int t, long b, long e) {
         const double a0 = now();
-        for (long i = b; i < e; ++i) {
-            f_.v[i] += dtKick * f_.dvdt[i];
-            f_.rho[i] += dtKick * f_.drhodt[i];
-        }
+        kickRange(dtKick, b, e);
         const double a1 = now();
-        for (auto& m : materials_)
-            if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dtKick);
+        updateThreadStress(t, dtKick);
         const double a2 = now();
         threadHits[t] += driftRange(dtDrift, b, e, guard);
         if (t == 0) { masterStress = a2 - a1; masterTotal = now() - a0; }
-        times_.constitutiveThreads[t] += a2 - a1;
     });
     for (long h : threadHits) wallCorrections_ += h;
     const double total = now() - t0;

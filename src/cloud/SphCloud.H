@@ -206,6 +206,9 @@ private:
     void copyToSnapshot(StressSnapshot& snap, long b, long e) const;
     void moveWalls(double dt);
     long driftRange(double dt, long b, long e, bool guard);
+    void kickRange(double dt, long b, long e);
+    void updateThreadStress(int t, double dt);
+    void sizeStressTimers();
     void restoreStress(const StressSnapshot& snap);
     void updateStressNoTimer(double dt);
     StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
