@@ -30,6 +30,28 @@ def ramp_time(path='constant/loading'):
     return float(m.group(1)) if m else 0.0
 
 
+def blade_as_drawn(n_soil):
+    """The blade as its particles draw it: diameter 2 (r_max + dx/2) and height (z range + dx). At a
+    coarse spacing four rows reach further than the real 2.5 cm (README, "At the study's spacing")."""
+    try:
+        w = sgfcase.read_cloud('.', '0', cloud='walls')
+    except Exception:
+        return
+    x = w['positions']
+    r = np.hypot(x[:, 0], x[:, 1])
+    ids = [k for k in np.unique(w['wallId']) if r[w['wallId'] == k].max() < 1.2 * D_BLADE]
+    b = np.isin(w['wallId'], ids)
+    if not b.any():
+        return
+    import re
+    m = re.search(r'^dx\s+([-+0-9.eE]+)\s*;', open('system/resolution').read(), re.M)
+    dx = float(m.group(1)) if m else 0.0
+    d, h = 2 * (r[b].max() + dx / 2), x[b, 2].max() - x[b, 2].min() + dx
+    print('  the blade as drawn: %d particles, diameter %.2f cm, height %.2f cm (real %.2f x %.2f cm); Eq. 3-62 with'
+          ' the drawn blade would give %.3f of the Su below' % (b.sum(), 100 * d, 100 * h, 100 * D_BLADE, 100 * H_BLADE,
+          (D_BLADE ** 2 * (H_BLADE / 2 + D_BLADE / 6)) / (d * d * (h / 2 + d / 6))))
+
+
 def one(name, omega):
     d = sgfcase.read_dat('postProcessing/vane/0/wallLoads.dat')
     t, su = d[:, 0], d[:, 10]
@@ -50,6 +72,7 @@ def one(name, omega):
     r_out = r[o][np.searchsorted(cum, 0.8 * cum[-1])] if cum[-1] > 0 else float('nan')
     wall = sgfcase.wall_time()
     print('vaneShear %s: %d particles, %.2f rad/s' % (name, len(x0), omega))
+    blade_as_drawn(c['positions'].shape[0])
     print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa)'
           % (su[k] / 1e3, 100 * periph[k]))
     print('  Su at the end (%.1f cm) %.2f kPa; 80 %% of the plastic strain within r = %.2f cm (blade radius %.2f cm)'
