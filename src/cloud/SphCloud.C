@@ -719,17 +719,17 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     moveWalls(dtDrift);
     const bool guard = !guard_.planes().empty();
     std::vector<long> threadHits(ranges_.size(), 0);
-    double masterStress = 0, masterTotal = 0; // the split of the region between the two timers
     sizeStressTimers();
+    const double stress0 = times_.constitutiveThreads[0]; // thread 0's share splits the region between the timers
+    double masterTotal = 0;
     forSoilRanges([&](int t, long b, long e) {
         const double a0 = now();
         kickRange(dtKick, b, e);
-        const double a1 = now();
         updateThreadStress(t, dtKick);
-        const double a2 = now();
         threadHits[t] += driftRange(dtDrift, b, e, guard);
-        if (t == 0) { masterStress = a2 - a1; masterTotal = now() - a0; }
+        if (t == 0) masterTotal = now() - a0;
     });
+    const double masterStress = times_.constitutiveThreads[0] - stress0;
     for (long h : threadHits) wallCorrections_ += h;
     const double total = now() - t0;
     const double stress = masterTotal > 0 ? total * masterStress / masterTotal : 0.0;

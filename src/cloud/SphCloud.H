@@ -57,7 +57,7 @@ struct CloudGeometry {
 struct PhaseTimes {
     double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
     std::vector<double> interactionThreads; ///< busy seconds of each thread in the pair loop
-    std::vector<double> constitutiveThreads; ///< busy seconds of each thread in the constitutive updates of the leap-frog
+    std::vector<double> constitutiveThreads; ///< busy seconds of each thread in the constitutive updates (they balance stressRanges_)
 };
 
 class SphCloud : public IntegrableSystem {

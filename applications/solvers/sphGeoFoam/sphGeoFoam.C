@@ -178,7 +178,7 @@ int run(int argc, char** argv) {
         std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.interactionThreads.size() / mx : 100.0);
     }
     if (!pt.constitutiveThreads.empty()) {
-        // (leap-frog: the prediction and the update; the ranges follow the pair loop's cost)
+        // (every constitutive update of the run; its ranges follow its own measured times)
         double mx = 0, sum = 0;
         std::printf("Constitutive update busy per thread:");
         for (double b : pt.constitutiveThreads) { std::printf(" %.2f", b); mx = std::max(mx, b); sum += b; }
