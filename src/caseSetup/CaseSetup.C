@@ -189,16 +189,19 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
         s.wallNames.push_back(rr.wallNames[k]);
         s.wallLayers.push_back(0);
         long made = 0;
-        for (std::size_t p = 0; p < c.size(); ++p) {
-            if (rr.wall[p] != static_cast<int>(k)) continue;
-            s.walls.x.push_back(c.x[p]);
+        auto add = [&](const Vec3& x, double volume) {
+            s.walls.x.push_back(x);
             s.walls.wallId.push_back(id);
             s.walls.normal.push_back(Vec3{});
             s.walls.distance.push_back(0.0);
-            s.walls.mass.push_back(s.materialDensity[0] * c.volume[p]);
+            s.walls.mass.push_back(s.materialDensity[0] * volume);
             s.walls.U.push_back(Vec3{});
             ++made;
-        }
+        };
+        for (std::size_t p = 0; p < c.size(); ++p)
+            if (rr.wall[p] == static_cast<int>(k)) add(c.x[p], c.volume[p]);
+        for (std::size_t p = 0; p < rr.extraWall.size(); ++p) // box/cylinder/sphere filled at their own spacing
+            if (rr.extraWall[p] == static_cast<int>(k)) add(rr.extraWallX[p], rr.extraWallVolume[p]);
         s.notes.push_back("wall '" + rr.wallNames[k] + "': " + std::to_string(made) + " particles made from a region");
     }
     return s;

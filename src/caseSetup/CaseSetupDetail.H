@@ -63,6 +63,11 @@ struct RegionResult {
     std::vector<int> material;  ///< index into materialNames (-1: the zone's)
     std::vector<Vec3> U;
     std::vector<int> wall;      ///< index into wallNames for lattice points made wall particles (-1: none)
+    /// Wall particles of box regions with their own `spacing` (not lattice points): position,
+    /// volume and index into wallNames.
+    std::vector<Vec3> extraWallX;
+    std::vector<double> extraWallVolume;
+    std::vector<int> extraWall;
     std::vector<std::string> wallNames;     ///< walls made by regions (action wall <name>), in order
     std::vector<std::string> materialNames; ///< materials named by regions, in order
     std::vector<long> count;                ///< particles selected per region

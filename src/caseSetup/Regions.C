@@ -80,6 +80,7 @@ struct Region {
     bool hasGradU = false;
     double gradU[3][3] = {}; ///< OpenFOAM's grad(U): gradU[i][j] = dU_j/dx_i
     Vec3 origin;             ///< where U is the given value
+    double spacing = 0;      ///< > 0: a wall box filled at this spacing instead of the lattice's
 
     /// U + (x - origin) . gradU
     Vec3 velocityAt(const Vec3& x) const {
@@ -144,7 +145,7 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
                "unknown region type '" + shape + "'" + (best.empty() ? "." : "; did you mean '" + best + "'?") +
                    " Valid types: box, cylinder, sphere, polygon, halfSpace");
     }
-    std::vector<std::string> allowed = {"action", "fields", "invert", "type"};
+    std::vector<std::string> allowed = {"action", "fields", "invert", "spacing", "type"};
     if (shape == "box") allowed.insert(allowed.end(), {"min", "max"});
     if (shape == "cylinder") allowed.insert(allowed.end(), {"p1", "p2", "radius"});
     if (shape == "sphere") allowed.insert(allowed.end(), {"centre", "radius"});
@@ -224,6 +225,15 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     } else if (at.size() != 1) {
         failAt(at[1].pos, "action", r.scope(), "'" + g.action + "' takes no argument, found '" + at[1].text + "'");
     }
+    if (r.found("spacing")) {
+        if (g.action != "wall")
+            r.error("spacing", "spacing (a wall filled at its own particle spacing) needs 'action wall <name>'");
+        if (shape != "box" && shape != "cylinder" && shape != "sphere")
+            r.error("spacing", "spacing (a wall filled at its own particle spacing) is available for box, "
+                               "cylinder and sphere regions, not for a " + shape);
+        if (g.invert) r.error("spacing", "spacing cannot fill an inverted region (it has no bounds)");
+        g.spacing = positive("spacing");
+    }
     if (r.found("fields")) {
         if (g.action == "delete" || g.action == "wall")
             r.error("fields", "fields cannot be set on particles that action " + g.action + " takes out of the soil");
@@ -252,6 +262,65 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
         r.error("action", "setFields needs a 'fields { U (..); }' sub-dictionary (optionally with gradU and origin: a linear field)");
     }
     return g;
+}
+
+/// Bounding box of a box, cylinder or sphere region (exact: a cylinder's disc of radius r
+/// reaches r sqrt(1 - n_e^2) along axis e, n its unit axis).
+void boundsOf(const Region& g, Vec3& lo, Vec3& hi) {
+    if (g.shape == "box") {
+        lo = g.a;
+        hi = g.b;
+        return;
+    }
+    if (g.shape == "sphere") {
+        lo = g.a - Vec3{g.r, g.r, g.r};
+        hi = g.a + Vec3{g.r, g.r, g.r};
+        return;
+    }
+    const Vec3 n = (1.0 / mag(g.b - g.a)) * (g.b - g.a);
+    for (int e = 0; e < 3; ++e) {
+        const double reach = g.r * std::sqrt(std::max(0.0, 1.0 - n[e] * n[e]));
+        lo[e] = std::min(g.a[e], g.b[e]) - reach;
+        hi[e] = std::max(g.a[e], g.b[e]) + reach;
+    }
+}
+
+/// Fill wall region g with particles at (about) its own spacing: its bounding box is cut into
+/// n = round(L / spacing) cells along each edge of length L, and the cell centres inside the
+/// region become particles with the cell's volume (a box is filled exactly). Points inside an
+/// earlier filled region (the centre of a cross-shaped blade) are not repeated.
+long fillWall(const Region& g, const std::vector<Region>& regions, int dim, int wi, RegionResult& res) {
+    Vec3 lo, hi;
+    boundsOf(g, lo, hi);
+    int n[3] = {1, 1, 1};
+    double h[3] = {1, 1, 1}, volume = 1;
+    for (int e = 0; e < dim; ++e) {
+        const double L = hi[e] - lo[e];
+        n[e] = std::max(1, static_cast<int>(std::lround(L / g.spacing)));
+        h[e] = L / n[e];
+        volume *= h[e];
+    }
+    const double eps = 1e-6 * g.spacing;
+    long made = 0;
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                const int idx[3] = {i, j, k};
+                Vec3 x;
+                for (int e = 0; e < dim; ++e) x[e] = lo[e] + (idx[e] + 0.5) * h[e];
+                if (!g.inside(x, dim, eps)) continue;
+                bool earlier = false;
+                for (const Region& o : regions) {
+                    if (&o == &g) break;
+                    if (o.spacing > 0 && o.inside(x, dim, eps)) earlier = true;
+                }
+                if (earlier) continue;
+                res.extraWallX.push_back(x);
+                res.extraWallVolume.push_back(volume);
+                res.extraWall.push_back(wi);
+                ++made;
+            }
+    return made;
 }
 
 } // namespace
@@ -338,14 +407,16 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
             ++n;
             if (g.action == "delete" || g.action == "wall") {
                 res.keep[p] = 0;
-                if (g.action == "wall") res.wall[p] = wi;
+                if (g.action == "wall" && g.spacing == 0) res.wall[p] = wi;
                 continue;
             }
             if (mi >= 0) res.material[p] = mi;
             if (g.hasU) res.U[p] = g.velocityAt(c.x[p]);
         }
+        if (g.spacing > 0) n = fillWall(g, regions, dim, wi, res);
         res.count.push_back(n);
-        res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material));
+        res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material) +
+                                  (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : ""));
     }
     return res;
 }

@@ -51,6 +51,8 @@ Usage
         cylinder  { p1 (..); p2 (..); radius 5; invert yes; action wall container; }  // lattice points
                                                                 // become wall particles (no plane:
                                                                 // ghostParticles noSlip, betaMax 1)
+        box       { min (..); max (..); action wall blade; spacing 0.002; }  // a wall box filled at
+                                                                // its own spacing (a thin blade)
         box       { min (..); max (..); action setFields;       // a linear field:
                     fields { U (0 0 0); gradU (0 2 0 0 0 0 0 0 0); origin (0 0 0); } }
     );                                                          // U + (x - origin).gradU

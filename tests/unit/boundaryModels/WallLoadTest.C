@@ -6,13 +6,14 @@
 #include "functionObjects/wallLoads/VaneStrength.H"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace sgf;
 
 namespace {
 
-SphCloud block(const std::string& floorModel, double p, int nx, int ny, double dx) {
+SphCloud block(const std::string& floorModel, double p, int nx, int ny, double dx, const std::string& extra = "") {
     CloudGeometry g;
     g.dim = 2; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"floor"};
     CloudData soil;
@@ -40,7 +41,7 @@ SphCloud block(const std::string& floorModel, double p, int nx, int ny, double d
     const auto props = Dictionary::fromString(
         "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
         "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
-        "boundaries { floor { " + floorModel + " } }");
+        "boundaries { floor { " + floorModel + " } }\n" + extra);
     return SphCloud("soil", props, g, soil, &walls);
 }
 
@@ -54,6 +55,30 @@ TEST(WallLoad, UniformPressureOnAGhostFloor) {
         SphCloud c = block(slip, p, nx, 10, dx);
         c.computeRates(); // builds the neighbour lists
         const auto load = c.wallLoad(c.wallIndex("floor"), {0, 0, 0});
+        EXPECT_NEAR(load.force.y, -p * L, 0.03 * p * L) << slip;
+        EXPECT_NEAR(load.force.x, 0.0, 1e-9 * p * L) << slip;
+        EXPECT_NEAR(load.torque.z, -p * L * L / 2, 0.03 * p * L * L / 2) << slip;
+        EXPECT_EQ(load.nParticles, 3 * (nx + 6));
+        EXPECT_NEAR(load.centroid.y, -1.5 * dx, 1e-12);
+    }
+}
+
+TEST(WallLoad, UniformPressureOnAGhostFloorWithTheFullKernelCorrection) {
+    // kernelGradientCorrection full: the wall load is the corrected pair force of the momentum
+    // equation, and it still carries p L (the block's free edges change B^-1 near them)
+    const double p = 1e4, dx = 0.01;
+    const int nx = 40;
+    const double L = nx * dx;
+    for (const char* slip : {"type ghostParticles; slip noSlip;", "type ghostParticles; slip freeSlip;"}) {
+        SphCloud c = block(slip, p, nx, 10, dx, "kernelGradientCorrection full;");
+        c.computeRates(); // builds the neighbour lists and B^-1
+        const auto load = c.wallLoad(c.wallIndex("floor"), {0, 0, 0});
+        SphCloud plain = block(slip, p, nx, 10, dx);
+        plain.computeRates();
+        const double uncorrected = plain.wallLoad(plain.wallIndex("floor"), {0, 0, 0}).force.y;
+        std::printf("%s full correction: Fy/(pL) = %.5f (uncorrected %.5f)\n", slip, load.force.y / (-p * L),
+                    uncorrected / (-p * L));
+        EXPECT_GT(std::abs(load.force.y - uncorrected), 1e-6 * p * L) << "the corrected pair force is not used";
         EXPECT_NEAR(load.force.y, -p * L, 0.03 * p * L) << slip;
         EXPECT_NEAR(load.force.x, 0.0, 1e-9 * p * L) << slip;
         EXPECT_NEAR(load.torque.z, -p * L * L / 2, 0.03 * p * L * L / 2) << slip;

@@ -265,3 +265,49 @@ TEST(SetParticlesRegions, LinearVelocityFieldAndWallsFromRegions) {
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action setFields;"
                                " fields { gradU (0 0 1  0 0 0  0 0 0); } } );\n")).find("gradU"), std::string::npos);
 }
+
+TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
+    // column2D: convertToMeters 0.001, 200 x 100 mm at 2 mm. A 3 mm wide post of 0.5 mm particles
+    // (thinner than two soil spacings) and a disc of 0.5 mm particles that overlaps it.
+    const ParticleSetup s = build(column2D(
+        "regions\n(\n"
+        "    box { min (10 0 0); max (13 100 0); action wall post; spacing 0.5; }\n"
+        "    cylinder { p1 (50 50 -1); p2 (50 50 1); radius 5; action wall post; spacing 0.5; }\n"
+        ");\n"));
+    // the soil's lattice points inside both are deleted: x = 11 and 13 (centres 1, 3, ...) in the
+    // post (2 columns of 50), and the points within 5 mm of (50, 50): 16 of them
+    EXPECT_EQ(s.soil.size(), 5000u - 100u - 16u);
+    long post = 0, disc = 0;
+    double mPost = 0, mDisc = 0, xMin = 1, xMax = 0;
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        if (s.wallNames[s.walls.wallId[k]] != "post") continue;
+        const Vec3& x = s.walls.x[k];
+        if (x.x < 0.02) {
+            ++post;
+            mPost += s.walls.mass[k];
+            xMin = std::min(xMin, x.x);
+            xMax = std::max(xMax, x.x);
+        } else {
+            ++disc;
+            mDisc += s.walls.mass[k];
+            EXPECT_LE(mag(x - Vec3{0.05, 0.05, 0}), 0.005 + 1e-12);
+        }
+    }
+    // the box is filled exactly: 6 x 200 cells of 0.5 mm, its mass is its area times the density
+    EXPECT_EQ(post, 1200);
+    EXPECT_NEAR(xMin, 0.01025, 1e-12);
+    EXPECT_NEAR(xMax, 0.01275, 1e-12);
+    EXPECT_NEAR(mPost, 2650 * 0.003 * 0.1, 1e-9);
+    // the disc's cells whose centres lie inside it: close to pi r^2 (within a ring of cells)
+    EXPECT_NEAR(mDisc, 2650 * M_PI * 0.005 * 0.005, 2650 * 2 * M_PI * 0.005 * 0.00025);
+    EXPECT_GT(disc, 300);
+    // another shape, another action, an inverted box: errors naming spacing
+    EXPECT_NE(errorOf(column2D("regions ( halfSpace { point (0 0 0); normal (1 0 0); action wall w; spacing 1; } );\n"))
+                  .find("spacing"), std::string::npos);
+    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action delete; spacing 1; } );\n"))
+                  .find("needs 'action wall"), std::string::npos);
+    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); invert yes; action wall w; spacing 1; } );\n"))
+                  .find("inverted"), std::string::npos);
+    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action wall w; spacing 0; } );\n"))
+                  .find("spacing"), std::string::npos);
+}

@@ -31,8 +31,9 @@ def ramp_time(path='constant/loading'):
 
 
 def blade_as_drawn(n_soil):
-    """The blade as its particles draw it: diameter 2 (r_max + dx/2) and height (z range + dx). At a
-    coarse spacing four rows reach further than the real 2.5 cm (README, "At the study's spacing")."""
+    """The blade as its particles draw it: diameter 2 (r_max + s/2) and height (z range + s), s the
+    spacing of its particles (the soil's for lattice points, its own for a filled region). With
+    four rows of the soil's spacing, a coarse blade reaches further than the real 2.5 cm (README)."""
     try:
         w = sgfcase.read_cloud('.', '0', cloud='walls')
     except Exception:
@@ -43,10 +44,9 @@ def blade_as_drawn(n_soil):
     b = np.isin(w['wallId'], ids)
     if not b.any():
         return
-    import re
-    m = re.search(r'^dx\s+([-+0-9.eE]+)\s*;', open('system/resolution').read(), re.M)
-    dx = float(m.group(1)) if m else 0.0
-    d, h = 2 * (r[b].max() + dx / 2), x[b, 2].max() - x[b, 2].min() + dx
+    z = np.unique(np.round(x[b, 2], 9))
+    s = (z[-1] - z[0]) / (len(z) - 1) if len(z) > 1 else 0.0
+    d, h = 2 * (r[b].max() + s / 2), z[-1] - z[0] + s
     print('  the blade as drawn: %d particles, diameter %.2f cm, height %.2f cm (real %.2f x %.2f cm); Eq. 3-62 with'
           ' the drawn blade would give %.3f of the Su below' % (b.sum(), 100 * d, 100 * h, 100 * D_BLADE, 100 * H_BLADE,
           (D_BLADE ** 2 * (H_BLADE / 2 + D_BLADE / 6)) / (d * d * (h / 2 + d / 6))))
