@@ -84,6 +84,14 @@ def one(name, omega):
     return True
 
 
+def short_name(run):
+    """'dx0.002-w0.4-s100-r0.2-breal' -> 'real, 0.2 cm' (the drawing of the blade and the spacing)."""
+    import re
+    dx = re.match(r'dx([0-9.eE+-]+)-', run)
+    b = re.search(r'-b([a-z]+)$', run)
+    return '%s, %.3g cm' % (b.group(1) if b else 'rows', 100 * float(dx.group(1))) if dx else run
+
+
 def summary(path, label):
     import matplotlib
     matplotlib.use('Agg')
@@ -97,7 +105,7 @@ def summary(path, label):
         print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f cm | %.0f s |'
               % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, 100 * float(rout), float(wall)))
         cv = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
-        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=name)
+        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=short_name(name) if label == 'blades' else name)
     ax.axhline(SU_PEAK_04 / 1e3, color='k', ls='--', lw=0.8, label='Wartman peak at 0.4 rad/s')
     ax.set_xlabel('peripheral displacement [cm]')
     ax.set_ylabel('Su [kPa]')
