@@ -80,7 +80,7 @@ struct Region {
     bool hasGradU = false;
     double gradU[3][3] = {}; ///< OpenFOAM's grad(U): gradU[i][j] = dU_j/dx_i
     Vec3 origin;             ///< where U is the given value
-    double spacing = 0;      ///< > 0: a wall box filled at this spacing instead of the lattice's
+    double spacing = 0;      ///< > 0: a wall region filled at this spacing instead of the lattice's
 
     /// U + (x - origin) . gradU
     Vec3 velocityAt(const Vec3& x) const {
@@ -133,6 +133,8 @@ struct Region {
         return dot(x - p, b) >= -eps;
     }
 };
+
+void boundsOf(const Region& g, Vec3& lo, Vec3& hi);
 
 Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos& shapePos, const Dictionary& top,
                   int dim, double scale, const std::string& name) {
@@ -233,6 +235,13 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
                                "cylinder and sphere regions, not for a " + shape);
         if (g.invert) r.error("spacing", "spacing cannot fill an inverted region (it has no bounds)");
         g.spacing = positive("spacing");
+        Vec3 lo, hi;
+        boundsOf(g, lo, hi);
+        double cells = 1;
+        for (int e = 0; e < dim; ++e) cells *= std::max(1.0, std::round((hi[e] - lo[e]) / g.spacing));
+        if (cells > 1e8)
+            r.error("spacing", "spacing " + num(g.spacing) + " m cuts the region into " + num(cells) +
+                                   " cells (at most 1e8): give a larger spacing");
     }
     if (r.found("fields")) {
         if (g.action == "delete" || g.action == "wall")
