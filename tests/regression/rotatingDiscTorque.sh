@@ -1,0 +1,105 @@
+#!/bin/bash
+# A rigid disc turning slowly in an elastic annulus (plane strain): the exact check of a rotating
+# wall filled at its own spacing (setParticles `spacing`) and of the wallLoads torque. A disc of
+# radius a turned by theta inside a fixed ring of radius b (no slip at both) shears the annulus
+# with u_theta = A r + B / r; the torque per unit length on the disc is
+#     T = 4 pi G theta / (1/a^2 - 1/b^2)
+# (a pure shear: no volume change, so K plays no part). a = 0.1 m, b = 0.2 m, G = 1 MPa, the disc
+# at 0.1 rad/s reached over 0.02 s; the shear wave crosses the annulus in 3 ms, so the response is
+# quasi-static. T / theta is averaged over theta = 0.001 ... 0.003 rad.
+# Walls made from regions have no wall plane, so their ghosts take the wall's velocity (beta = 1)
+# and the no-slip is partial: a layer of about h next to each wall lags. Measured: -20.5 % at
+# dx = 5 mm, -13.8 % at 2.5 mm. The test asks for an error within 25 % at 5 mm and an error at
+# 2.5 mm at most 0.8 times the one at 5 mm (the walls' slip shrinks with the spacing).
+set -u
+. "$(dirname "$0")/caseTools.bash"
+header() { printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"; }
+discRun() {  # discRun DX CASE: prepare and run the disc at spacing DX [m] in CASE
+    local c=$2
+    mkdir -p "$c/system" "$c/constant"
+    echo "dx $1;" > "$c/system/resolution"
+    { header controlDict; cat <<'END'
+application     sphGeoFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         0.04;
+deltaT          1e-5;
+adjustTimeStep  yes;
+maxCo           0.3;
+maxDeltaT       1e-3;
+writeControl    adjustableRunTime;
+writeInterval   0.04;
+writeFormat     binary;
+writePrecision  8;
+functions
+{
+    disc { type wallLoads; walls (disc); origin (0 0 0); axis (0 0 1); executeInterval 10; }
+}
+END
+    } > "$c/system/controlDict"
+    { header setParticlesDict; cat <<'END'
+convertToMeters 1;
+dimension       2;
+#include        "resolution"
+Rc              #eval{ 0.2 + 3*$dx };   // outside of the ring: 3 layers beyond b = 0.2
+n               #eval{ round(2*$Rc/$dx) };
+particleSpacing $dx;
+vertices ( (#eval{-$Rc} #eval{-$Rc} 0) ($Rc #eval{-$Rc} 0) ($Rc $Rc 0) (#eval{-$Rc} $Rc 0)
+           (#eval{-$Rc} #eval{-$Rc} 1) ($Rc #eval{-$Rc} 1) ($Rc $Rc 1) (#eval{-$Rc} $Rc 1) );
+blocks ( hex (0 1 2 3 4 5 6 7) annulus ($n $n 1) );
+materials { annulus rubber; }
+density   { rubber 1000; }
+regions
+(
+    cylinder { p1 (0 0 -1); p2 (0 0 1); radius $Rc; invert yes; action delete; }
+    cylinder { p1 (0 0 -1); p2 (0 0 1); radius 0.2; invert yes; action wall ring; }
+    cylinder { p1 (0 0 -1); p2 (0 0 1); radius 0.1; action wall disc; spacing #eval{ 0.5*$dx }; }
+);
+END
+    } > "$c/system/setParticlesDict"
+    { header cloudProperties; cat <<'END'
+kernel               { type cubicSpline; }
+smoothingLengthRatio 1.2;
+integrator           { type leapFrog; }
+artificialViscosity  { type monaghan; alpha 0.5; beta 0; }
+gravity              (0 0 0);
+materials { rubber { type linearElastic; rho 1000; E 2.6e6; nu 0.3; } }   // G = 1 MPa
+boundaries
+{
+    ring { type ghostParticles; slip noSlip; betaMax 1; }
+    disc { type ghostParticles; slip noSlip; betaMax 1;
+           rotation { origin (0 0 0); axis (0 0 1); omega 0.1; rampTime 0.02; } }
+}
+END
+    } > "$c/constant/cloudProperties"
+    (cd "$c" && setParticles > log.setParticles 2>&1) || { tail "$c/log.setParticles"; return 1; }
+    grep -q "wall disc filled at spacing" "$c/log.setParticles" || { echo "the disc was not filled at its own spacing"; return 1; }
+    (cd "$c" && sphGeoFoam > log.sphGeoFoam 2>&1) || { tail "$c/log.sphGeoFoam"; return 1; }
+}
+root=$(mktemp -d /tmp/sgf-test.XXXXXX)
+trap 'rm -rf "$root"' EXIT
+discRun 0.005 "$root/dx5" || exit 1
+discRun 0.0025 "$root/dx2.5" || exit 1
+/usr/bin/python3 - "$root/dx5" "$root/dx2.5" <<'PY' || exit 1
+import math, os, sys
+import numpy as np
+sys.path.insert(0, os.path.join(os.environ['SGF_SOURCE_DIR'], 'etc', 'python'))
+import sgfcase
+a, b, G, omega, ramp = 0.1, 0.2, 1e6, 0.1, 0.02
+exact = 4 * math.pi * G / (1 / a**2 - 1 / b**2)
+err = []
+for case, dx in zip(sys.argv[1:], ('5 mm', '2.5 mm')):
+    d = sgfcase.read_dat(os.path.join(case, 'postProcessing/disc/0/wallLoads.dat'))
+    t, Tz = d[:, 0], d[:, 6]
+    theta = np.where(t < ramp, 0.5 * omega * t * t / ramp, omega * (t - 0.5 * ramp))
+    sel = (theta >= 0.001) & (theta <= 0.003)
+    k = np.mean(-Tz[sel] / theta[sel])   # the annulus turns the disc back: T_z < 0
+    err.append(k / exact - 1)
+    print('dx %s: T/theta %.4g N m per rad and m, exact 4 pi G / (1/a^2 - 1/b^2) = %.4g: %+.1f %%'
+          % (dx, k, exact, 100 * err[-1]))
+ok = abs(err[0]) < 0.25 and abs(err[1]) <= 0.8 * abs(err[0])
+print('within 25 %% at 5 mm, and smaller at 2.5 mm (x %.2f): %s' % (abs(err[1]) / abs(err[0]), 'ok' if ok else 'FAIL'))
+sys.exit(0 if ok else 1)
+PY
+echo "rotating disc torque checks passed"
