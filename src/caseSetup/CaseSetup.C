@@ -180,8 +180,8 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     initialStress(d, opt.caseDir, s);
     buildWalls(d, s.dim, scale, c, s.materialDensity[0], s);
     // walls made of lattice points by regions (action wall <name>): a container of any shape, a
-    // vane blade. They have no wall plane: normal and distance 0 (the solver's ghostParticles
-    // then needs slip noSlip and betaMax 1: the ghosts take the wall's velocity)
+    // vane blade. Each particle gets the normal and distance of its region's nearest surface
+    // (Regions.C, surfaceOf); a polygon's get none (the solver then needs noSlip and betaMax 1)
     for (std::size_t k = 0; k < rr.wallNames.size(); ++k) {
         if (std::find(s.wallNames.begin(), s.wallNames.end(), rr.wallNames[k]) != s.wallNames.end())
             d.error("regions", "wall '" + rr.wallNames[k] + "' is made by a region and in walls { } too: use one");
@@ -189,19 +189,20 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
         s.wallNames.push_back(rr.wallNames[k]);
         s.wallLayers.push_back(0);
         long made = 0;
-        auto add = [&](const Vec3& x, double volume) {
+        auto add = [&](const Vec3& x, double volume, const Vec3& n, double dist) {
             s.walls.x.push_back(x);
             s.walls.wallId.push_back(id);
-            s.walls.normal.push_back(Vec3{});
-            s.walls.distance.push_back(0.0);
+            s.walls.normal.push_back(n);
+            s.walls.distance.push_back(dist);
             s.walls.mass.push_back(s.materialDensity[0] * volume);
             s.walls.U.push_back(Vec3{});
             ++made;
         };
         for (std::size_t p = 0; p < c.size(); ++p)
-            if (rr.wall[p] == static_cast<int>(k)) add(c.x[p], c.volume[p]);
+            if (rr.wall[p] == static_cast<int>(k)) add(c.x[p], c.volume[p], rr.wallNormal[p], rr.wallDistance[p]);
         for (std::size_t p = 0; p < rr.extraWall.size(); ++p) // box/cylinder/sphere filled at their own spacing
-            if (rr.extraWall[p] == static_cast<int>(k)) add(rr.extraWallX[p], rr.extraWallVolume[p]);
+            if (rr.extraWall[p] == static_cast<int>(k))
+                add(rr.extraWallX[p], rr.extraWallVolume[p], rr.extraWallNormal[p], rr.extraWallDistance[p]);
         s.notes.push_back("wall '" + rr.wallNames[k] + "': " + std::to_string(made) + " particles made from a region");
     }
     return s;

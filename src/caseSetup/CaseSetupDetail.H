@@ -63,6 +63,12 @@ struct RegionResult {
     std::vector<int> material;  ///< index into materialNames (-1: the zone's)
     std::vector<Vec3> U;
     std::vector<int> wall;      ///< index into wallNames for lattice points made wall particles (-1: none)
+    /// Unit normal into the soil and distance to the region's surface of each wall particle
+    /// (lattice points, then per extra wall); zero for a polygon (no surface computed).
+    std::vector<Vec3> wallNormal;
+    std::vector<double> wallDistance;
+    std::vector<Vec3> extraWallNormal;
+    std::vector<double> extraWallDistance;
     /// Wall particles of box regions with their own `spacing` (not lattice points): position,
     /// volume and index into wallNames.
     std::vector<Vec3> extraWallX;

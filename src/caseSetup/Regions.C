@@ -294,11 +294,69 @@ void boundsOf(const Region& g, Vec3& lo, Vec3& hi) {
     }
 }
 
+/// The surface of region g nearest to the wall particle at x: the unit normal pointing out of the
+/// wall (into the soil) and the distance to the surface, as a plane wall has them, so the ghosts
+/// can extrapolate the soil's velocity (Zhu's beta). Box: its nearest face; cylinder: the side or
+/// an end; sphere: radial; halfSpace: its plane; an inverted region the other way round. A polygon
+/// gets none (normal 0, distance 0). A box face at or beyond the lattice's extent [lo, hi] has no
+/// soil beyond it and is not taken (a wall box at the edge of the domain faces inwards).
+void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi, Vec3& n, double& d) {
+    n = Vec3{};
+    d = 0;
+    if (dim == 2) x.z = 0;
+    const double sign = g.invert ? -1.0 : 1.0; // inverted: the wall lies outside the shape
+    if (g.shape == "box" && !g.invert) {
+        d = 1e300;
+        for (int e = 0; e < dim; ++e)
+            for (int side = 0; side < 2; ++side) {
+                if (side ? g.b[e] >= hi[e] : g.a[e] <= lo[e]) continue; // no soil beyond this face
+                const double de = side ? g.b[e] - x[e] : x[e] - g.a[e];
+                if (de < d) {
+                    d = de;
+                    n = Vec3{};
+                    n[e] = side ? 1.0 : -1.0;
+                }
+            }
+    } else if (g.shape == "sphere" || g.shape == "cylinder") {
+        Vec3 c = g.a, axis{0, 0, 0};
+        double t = 0, L = 0;
+        if (g.shape == "cylinder") {
+            Vec3 p1 = g.a, p2 = g.b;
+            if (dim == 2) p1.z = p2.z = 0;
+            const Vec3 ax = p2 - p1;
+            L = mag(ax);
+            if (L > 0) {
+                axis = (1.0 / L) * ax;
+                t = dot(x - p1, axis);
+            }
+            c = p1 + t * axis;
+        } else if (dim == 2) {
+            c.z = 0;
+        }
+        const Vec3 rad = x - c;
+        const double rho = mag(rad);
+        if (rho == 0) return;
+        n = (sign / rho) * rad;
+        d = sign * (g.r - rho);
+        if (g.shape == "cylinder" && !g.invert && L > 0 && dim == 3) { // an end nearer than the side
+            if (t < d) { d = t; n = -1.0 * axis; }
+            if (L - t < d) { d = L - t; n = axis; }
+        }
+    } else if (g.shape == "halfSpace") {
+        Vec3 p = g.a;
+        if (dim == 2) p.z = 0;
+        d = sign * dot(x - p, g.b);
+        n = -sign * g.b;
+    }
+    if (!(d > 0) || d > 1e299) { n = Vec3{}; d = 0; }
+}
+
 /// Fill wall region g with particles at (about) its own spacing: its bounding box is cut into
 /// n = round(L / spacing) cells along each edge of length L, and the cell centres inside the
 /// region become particles with the cell's volume (a box is filled exactly). Points inside an
 /// earlier filled region (the centre of a cross-shaped blade) are not repeated.
-long fillWall(const Region& g, const std::vector<Region>& regions, int dim, int wi, RegionResult& res) {
+long fillWall(const Region& g, const std::vector<Region>& regions, int dim, int wi, const Vec3& latLo,
+              const Vec3& latHi, RegionResult& res) {
     Vec3 lo, hi;
     boundsOf(g, lo, hi);
     int n[3] = {1, 1, 1};
@@ -326,6 +384,11 @@ long fillWall(const Region& g, const std::vector<Region>& regions, int dim, int 
                 if (earlier) continue;
                 res.extraWallX.push_back(x);
                 res.extraWallVolume.push_back(volume);
+                Vec3 n;
+                double dist;
+                surfaceOf(g, x, dim, latLo, latHi, n, dist);
+                res.extraWallNormal.push_back(n);
+                res.extraWallDistance.push_back(dist);
                 res.extraWall.push_back(wi);
                 ++made;
             }
@@ -376,6 +439,8 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
     res.material.assign(c.size(), -1);
     res.U.assign(c.size(), Vec3{});
     res.wall.assign(c.size(), -1);
+    res.wallNormal.assign(c.size(), Vec3{});
+    res.wallDistance.assign(c.size(), 0.0);
     if (!d.found("regions")) return res;
 
     std::vector<Region> regions;
@@ -398,6 +463,12 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
     }
 
     const double eps = 1e-6 * c.dx;
+    Vec3 latLo{1e300, 1e300, 1e300}, latHi{-1e300, -1e300, -1e300}; // the lattice's extent
+    for (const Vec3& x : c.x)
+        for (int e = 0; e < 3; ++e) {
+            latLo[e] = std::min(latLo[e], x[e]);
+            latHi[e] = std::max(latHi[e], x[e]);
+        }
     for (const Region& g : regions) {
         int mi = -1, wi = -1;
         if (g.action == "wall") {
@@ -416,13 +487,16 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
             ++n;
             if (g.action == "delete" || g.action == "wall") {
                 res.keep[p] = 0;
-                if (g.action == "wall" && g.spacing == 0) res.wall[p] = wi;
+                if (g.action == "wall" && g.spacing == 0) {
+                    res.wall[p] = wi;
+                    surfaceOf(g, c.x[p], dim, latLo, latHi, res.wallNormal[p], res.wallDistance[p]);
+                }
                 continue;
             }
             if (mi >= 0) res.material[p] = mi;
             if (g.hasU) res.U[p] = g.velocityAt(c.x[p]);
         }
-        if (g.spacing > 0) n = fillWall(g, regions, dim, wi, res);
+        if (g.spacing > 0) n = fillWall(g, regions, dim, wi, latLo, latHi, res);
         res.count.push_back(n);
         res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material) +
                                   (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : ""));

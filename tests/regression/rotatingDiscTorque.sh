@@ -7,10 +7,11 @@
 # (a pure shear: no volume change, so K plays no part). a = 0.1 m, b = 0.2 m, G = 1 MPa, the disc
 # at 0.1 rad/s reached over 0.02 s; the shear wave crosses the annulus in 3 ms, so the response is
 # quasi-static. T / theta is averaged over theta = 0.001 ... 0.003 rad.
-# Walls made from regions have no wall plane, so their ghosts take the wall's velocity (beta = 1)
-# and the no-slip is partial: a layer of about h next to each wall lags. Measured: -20.5 % at
-# dx = 5 mm, -13.8 % at 2.5 mm. The test asks for an error within 25 % at 5 mm and an error at
-# 2.5 mm at most 0.8 times the one at 5 mm (the walls' slip shrinks with the spacing).
+# setParticles gives the region walls the normal and distance of their surface, so the ghosts
+# extrapolate the soil's velocity (Zhu's beta, betaMax 1.5). Measured: -15.6 % at dx = 5 mm,
+# -7.1 % at 2.5 mm (with betaMax 1, the ghosts taking the wall's velocity: -20.5 % and -13.8 %; a
+# layer about h thick lags behind each wall). The test asks for errors within 20 % at 5 mm and 10 %
+# at 2.5 mm, the second at most 0.6 times the first (the error shrinks with the spacing).
 set -u
 . "$(dirname "$0")/caseTools.bash"
 header() { printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"; }
@@ -67,8 +68,8 @@ gravity              (0 0 0);
 materials { rubber { type linearElastic; rho 1000; E 2.6e6; nu 0.3; } }   // G = 1 MPa
 boundaries
 {
-    ring { type ghostParticles; slip noSlip; betaMax 1; }
-    disc { type ghostParticles; slip noSlip; betaMax 1;
+    ring { type ghostParticles; slip noSlip; betaMax 1.5; }
+    disc { type ghostParticles; slip noSlip; betaMax 1.5;
            rotation { origin (0 0 0); axis (0 0 1); omega 0.1; rampTime 0.02; } }
 }
 END
@@ -98,8 +99,8 @@ for case, dx in zip(sys.argv[1:], ('5 mm', '2.5 mm')):
     err.append(k / exact - 1)
     print('dx %s: T/theta %.4g N m per rad and m, exact 4 pi G / (1/a^2 - 1/b^2) = %.4g: %+.1f %%'
           % (dx, k, exact, 100 * err[-1]))
-ok = abs(err[0]) < 0.25 and abs(err[1]) <= 0.8 * abs(err[0])
-print('within 25 %% at 5 mm, and smaller at 2.5 mm (x %.2f): %s' % (abs(err[1]) / abs(err[0]), 'ok' if ok else 'FAIL'))
+ok = abs(err[0]) < 0.20 and abs(err[1]) < 0.10 and abs(err[1]) <= 0.6 * abs(err[0])
+print('within 20 %% at 5 mm and 10 %% at 2.5 mm, the second smaller (x %.2f): %s' % (abs(err[1]) / abs(err[0]), 'ok' if ok else 'FAIL'))
 sys.exit(0 if ok else 1)
 PY
 echo "rotating disc torque checks passed"

@@ -49,8 +49,8 @@ Usage
         polygon   { points ((0 0) (10 0) (0 10)); zMin 0; zMax 1; action delete; }
         halfSpace { point (..); normal (..); action delete; invert no; }
         cylinder  { p1 (..); p2 (..); radius 5; invert yes; action wall container; }  // lattice points
-                                                                // become wall particles (no plane:
-                                                                // ghostParticles noSlip, betaMax 1)
+                                                                // become wall particles, with the
+                                                                // normal and distance of its surface
         box       { min (..); max (..); action wall blade; spacing 0.002; }  // a wall box filled at
                                                                 // its own spacing (a thin blade)
         box       { min (..); max (..); action setFields;       // a linear field:

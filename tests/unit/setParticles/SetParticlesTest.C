@@ -258,7 +258,9 @@ TEST(SetParticlesRegions, LinearVelocityFieldAndWallsFromRegions) {
         if (s.wallNames[s.walls.wallId[k]] == "post") {
             ++post;
             EXPECT_LT(s.walls.x[k].x, 0.0100001);
-            EXPECT_EQ(mag(s.walls.normal[k]), 0.0); // no wall plane
+            // the post's only face with soil beyond it is x = 10 mm (the others lie on the domain's edge)
+            EXPECT_NEAR(s.walls.normal[k].x, 1.0, 1e-12);
+            EXPECT_NEAR(s.walls.distance[k], 0.01 - s.walls.x[k].x, 1e-12);
         }
     EXPECT_EQ(post, 250);
     // a 2-D gradient with out-of-plane components is an error naming gradU
@@ -291,6 +293,19 @@ TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
             ++disc;
             mDisc += s.walls.mass[k];
             EXPECT_LE(mag(x - Vec3{0.05, 0.05, 0}), 0.005 + 1e-12);
+        }
+    }
+    // normals and distances of the filled walls: the post's nearer face, the disc's rim
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        const Vec3& x = s.walls.x[k];
+        if (x.x < 0.02) {
+            const bool left = x.x - 0.010 < 0.013 - x.x;
+            EXPECT_NEAR(s.walls.normal[k].x, left ? -1.0 : 1.0, 1e-12);
+            EXPECT_NEAR(s.walls.distance[k], left ? x.x - 0.010 : 0.013 - x.x, 1e-12);
+        } else {
+            const Vec3 r = x - Vec3{0.05, 0.05, 0};
+            EXPECT_NEAR(s.walls.distance[k], 0.005 - mag(r), 1e-12);
+            EXPECT_NEAR(dot(s.walls.normal[k], r), mag(r), 1e-12);
         }
     }
     // the box is filled exactly: 6 x 200 cells of 0.5 mm, its mass is its area times the density
