@@ -296,9 +296,9 @@ void boundsOf(const Region& g, Vec3& lo, Vec3& hi) {
 
 /// The surface of region g nearest to the wall particle at x: the unit normal pointing out of the
 /// wall (into the soil) and the distance to the surface, as a plane wall has them, so the ghosts
-/// can extrapolate the soil's velocity (Zhu's beta). Box: its nearest face; cylinder: the side or
-/// an end; sphere: radial; halfSpace: its plane; an inverted region the other way round. A polygon
-/// gets none (normal 0, distance 0). A box face at or beyond the lattice's extent [lo, hi] has no
+/// can extrapolate the soil's velocity (Zhu's beta). Box: its nearest face (inverted: the face the
+/// particle lies furthest beyond); cylinder: the side or an end (inverted: the side); sphere:
+/// radial; halfSpace: its plane. A polygon gets none (normal 0, distance 0). A box face at or beyond the lattice's extent [lo, hi] has no
 /// soil beyond it and is not taken (a wall box at the edge of the domain faces inwards).
 void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi, Vec3& n, double& d) {
     n = Vec3{};
@@ -317,6 +317,12 @@ void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi,
                     n[e] = side ? 1.0 : -1.0;
                 }
             }
+    } else if (g.shape == "box") { // inverted: the soil is inside; the axis the particle is furthest out along
+        for (int e = 0; e < dim; ++e) {
+            const double below = g.a[e] - x[e], above = x[e] - g.b[e];
+            if (below > d) { d = below; n = Vec3{}; n[e] = 1.0; }
+            if (above > d) { d = above; n = Vec3{}; n[e] = -1.0; }
+        }
     } else if (g.shape == "sphere" || g.shape == "cylinder") {
         Vec3 c = g.a, axis{0, 0, 0};
         double t = 0, L = 0;

@@ -328,3 +328,24 @@ TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (100 100 0); action wall w; spacing 1e-6; } );\n"))
                   .find("at most 1e8"), std::string::npos);
 }
+
+TEST(SetParticlesRegions, WallNormalsOfAnInvertedBox) {
+    // column2D: 200 x 100 mm at 2 mm; everything outside (10..190) x (10..90) mm becomes a frame
+    // wall whose normals point back into the box, with the distance to its nearest face
+    const ParticleSetup s = build(column2D("regions ( box { min (10 10 0); max (190 90 0); invert yes; action wall frame; } );\n"));
+    long checked = 0;
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        const Vec3& x = s.walls.x[k];
+        if (std::abs(x.y - 0.051) < 1e-9 && x.x < 0.01) { // left side, mid-height: x = 1 ... 9 mm
+            EXPECT_NEAR(s.walls.normal[k].x, 1.0, 1e-12);
+            EXPECT_NEAR(s.walls.distance[k], 0.01 - x.x, 1e-12);
+            ++checked;
+        }
+        if (std::abs(x.x - 0.101) < 1e-9 && x.y > 0.09) { // top, mid-length: y = 91 ... 99 mm
+            EXPECT_NEAR(s.walls.normal[k].y, -1.0, 1e-12);
+            EXPECT_NEAR(s.walls.distance[k], x.y - 0.09, 1e-12);
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 10);
+}
