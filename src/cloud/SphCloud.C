@@ -231,9 +231,16 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
             wallDistance_.push_back(wd[k]);
         }
         f_.nWall = nw;
-        // walls made from regions have no plane (normal 0): their ghosts take the wall's velocity
-        for (std::size_t k = 0; k < nw; ++k)
-            if (mag2(wn[k]) == 0) wallParams_[wid[k]].planeless = true;
+        // a wall none of whose particles has a normal (a polygon region) has no plane: its ghosts
+        // take the wall's velocity. A few particles without one (on a cylinder's axis) are fine:
+        // with distance 0 their ghosts take the wall's velocity, far from the soil
+        std::vector<char> hasNormal(walls_.size(), 0), hasParticles(walls_.size(), 0);
+        for (std::size_t k = 0; k < nw; ++k) {
+            hasParticles[wid[k]] = 1;
+            if (mag2(wn[k]) > 0) hasNormal[wid[k]] = 1;
+        }
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            if (hasParticles[w] && !hasNormal[w]) wallParams_[w].planeless = true;
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             const WallPairParams& p = wallParams_[w];
             if (p.planeless && p.kind == BoundaryKind::ghost && (!p.noSlip || p.betaMax != 1.0))
