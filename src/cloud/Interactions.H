@@ -38,6 +38,8 @@ Description
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
 #include "submodels/kernels/Kernel.H"
 
+#include "cloud/RangeClaims.H"
+
 #include <omp.h>
 #include <vector>
 
@@ -70,6 +72,8 @@ struct InteractionInput {
     const double* asMean = nullptr;                    ///< mean-field f^n per particle (or null)
     const SymmTensor* Binv = nullptr;                  ///< B^-1 per particle (K == 2; walls: unused)
     std::vector<double>* threadBusy = nullptr;         ///< seconds each thread spent in the loop
+    const double* costPrefix = nullptr;                ///< pairCostPrefix of the list (or null: a unit per centre)
+    std::vector<double>* threadWork = nullptr;         ///< modelled work each thread did (its own chunks and those it took over)
 };
 
 /// Modelled work of each centre, as a prefix sum (prefix[i] = work of centres before i): one
@@ -144,14 +148,17 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
     const double h = in.h;
     const PackedParticle<D>* pk = p.data();
     const int nThreads = static_cast<int>(ranges.size()) - 1;
+    RangeClaims claims(ranges); // a centre writes only its own rates: any thread may do it
 #pragma omp parallel num_threads(nThreads)
     {
         std::vector<int> active(nl.maxCandidates() + 1);
         std::vector<double> activeR2(nl.maxCandidates() + 1);
         const double tStart = omp_get_wtime();
+        double work = 0;
         // (a team smaller than asked for still covers every range)
-        for (int t = omp_get_thread_num(); t < nThreads; t += omp_get_num_threads())
-        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
+        claims.run(omp_get_thread_num(), omp_get_num_threads(), [&](long cb, long ce) {
+        work += in.costPrefix ? in.costPrefix[ce] - in.costPrefix[cb] : static_cast<double>(ce - cb);
+        for (long i = cb; i < ce; ++i) {
             const PackedParticle<D>& a = pk[i];
             // pass 1: the candidates inside the support, without a branch per candidate
             int nA = 0;
@@ -286,8 +293,11 @@ void interact(ParticleFields& f, const std::vector<PackedParticle<D>>& p, const 
             f.strainRate[i] = {Lxx, 0.5 * (Lxy + Lyx), 0.5 * (Lxz + Lzx), Lyy, 0.5 * (Lyz + Lzy), Lzz};
             f.spin[i] = {0.5 * (Lyz - Lzy), 0.5 * (Lxz - Lzx), 0.5 * (Lxy - Lyx)};
         }
-        if (in.threadBusy && omp_get_thread_num() < static_cast<int>(in.threadBusy->size()))
-            (*in.threadBusy)[omp_get_thread_num()] += omp_get_wtime() - tStart;
+        });
+        const int me = omp_get_thread_num();
+        if (in.threadBusy && me < static_cast<int>(in.threadBusy->size()))
+            (*in.threadBusy)[me] += omp_get_wtime() - tStart;
+        if (in.threadWork && me < static_cast<int>(in.threadWork->size())) (*in.threadWork)[me] += work;
     }
 }
 

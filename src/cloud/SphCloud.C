@@ -316,12 +316,14 @@ void SphCloud::rebalance(bool measure) {
     const int T = omp_get_max_threads();
     if (costPrefix_.size() != f_.nSoil + 1) return;
     if (measure && ranges_.size() == static_cast<std::size_t>(T) + 1 &&
-        busyAtBalance_.size() == times_.interactionThreads.size() && busyAtBalance_.size() >= static_cast<std::size_t>(T)) {
-        // cost per modelled unit that each thread measured since the last balance
+        busyAtBalance_.size() == times_.interactionThreads.size() && busyAtBalance_.size() >= static_cast<std::size_t>(T) &&
+        workAtBalance_.size() == times_.interactionWork.size() && workAtBalance_.size() >= static_cast<std::size_t>(T)) {
+        // cost per modelled unit that each thread measured since the last balance (the work it
+        // did: its own chunks and those it took over from a slower thread)
         std::vector<double> s(T, 1.0);
         double mean = 0;
         for (int t = 0; t < T; ++t) {
-            const double model = costPrefix_[ranges_[t + 1]] - costPrefix_[ranges_[t]];
+            const double model = times_.interactionWork[t] - workAtBalance_[t];
             const double busy = times_.interactionThreads[t] - busyAtBalance_[t];
             s[t] = model > 0 && busy > 0 ? busy / model : 0.0;
             mean += s[t] / T;
@@ -332,6 +334,7 @@ void SphCloud::rebalance(bool measure) {
     if (threadScale_.size() != static_cast<std::size_t>(T)) threadScale_.assign(T, 1.0);
     setRanges(splitByCost(costPrefix_, ranges_, threadScale_, T));
     busyAtBalance_ = times_.interactionThreads;
+    workAtBalance_ = times_.interactionWork;
     evaluationsSinceBalance_ = 0;
 }
 
@@ -344,6 +347,10 @@ void SphCloud::forSoilRanges(Body&& body) {
 
 std::vector<std::string> SphCloud::removeWalls(double time) {
     std::vector<std::string> removed;
+    bool due = false; // (asked every step: nothing to allocate while no wall is due)
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        due = due || (!wallRemoved_[w] && time + 1e-12 >= walls_[w]->removeAt());
+    if (!due) return removed;
     std::vector<char> keep(f_.nSoil + f_.nWall, 1);
     bool any = false;
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -362,6 +369,8 @@ std::vector<std::string> SphCloud::removeWalls(double time) {
         wallNormal_ = std::move(n2);
         wallDistance_ = std::move(d2);
         nl_ = NeighbourList(); // force a rebuild
+        checks_ = StepChecks{};
+        wallsPacked_ = false;
         rebuildGuard();
     }
     return removed;
@@ -410,7 +419,10 @@ void SphCloud::wrapPeriodic() {
 
 void SphCloud::ensureNeighbours() {
     Stopwatch sw(times_.neighbour);
-    if (nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall)) {
+    // the check that the last kickStressDrift made as it moved the particles, else a pass of its own
+    const bool rebuild = checks_.movedKnown ? checks_.moved : nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall);
+    checks_.movedKnown = false;
+    if (rebuild) {
         if (!periodic_.empty()) wrapPeriodic();
         rebuildImages();
         nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
@@ -422,6 +434,7 @@ void SphCloud::ensureNeighbours() {
 
 void SphCloud::computeRatesAhead(double dt) {
     ratesValid_ = true;
+    checks_.boundsValid = false; // new rates
     ensureNeighbours();
     // sigma to the evaluation time through the constitutive model, as the step's own update
     // does: a linear extrapolation with the last effective rate is cheaper but leaves the
@@ -460,8 +473,8 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         p.c = soundSpeed_[f_.material[i]];
         p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
     }
-    // walls, in even shares (the soil particle supplies the rest)
-    const long nWall = nReal - nSoil, T = static_cast<long>(ranges_.size()) - 1;
+    // walls, in even shares (the soil particle supplies the rest); walls at rest keep theirs
+    const long nWall = wallsPacked_ ? 0 : nReal - nSoil, T = static_cast<long>(ranges_.size()) - 1;
     for (long i = nSoil + nWall * t / T; i < nSoil + nWall * (t + 1) / T; ++i) {
         PackedParticle<D>& p = pack[i];
         p = PackedParticle<D>{};
@@ -470,6 +483,7 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
         p.m = f_.m[i];
     }
     });
+    wallsPacked_ = true; // until a wall moves (moveWalls, setWallTime) or is removed
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
         // R from the stress at the evaluation time (theory.md §1); zero where nothing is in tension
         R_.assign(f_.size(), SymmTensor{});
@@ -532,6 +546,9 @@ void SphCloud::dispatchInteractions() {
     in.asMean = asMeanField_ ? asMean_.data() : nullptr;
     times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges_.size() - 1), 0.0);
     in.threadBusy = &times_.interactionThreads;
+    times_.interactionWork.resize(times_.interactionThreads.size(), 0.0);
+    in.threadWork = &times_.interactionWork;
+    in.costPrefix = costPrefix_.size() == f_.nSoil + 1 ? costPrefix_.data() : nullptr;
     const bool av = viscosity_->active();
     const bool g = hasGhost_ && f_.nWall > 0, r = hasRepulsive_ && f_.nWall > 0;
     // the artificial-stress variant runs only while some particle is in tension
@@ -584,6 +601,7 @@ void SphCloud::sizeStressTimers() {
 
 void SphCloud::kick(double dt) {
     Stopwatch sw(times_.integration);
+    checks_.boundsValid = false;
     forSoilRanges([&](int, long b, long e) { kickRange(dt, b, e); });
 }
 
@@ -626,9 +644,9 @@ void SphCloud::updateStressNoTimer(double dt) {
     forSoilRanges([&](int t, long, long) { updateThreadStress(t, dt); });
 }
 
-void SphCloud::sizeSnapshot(StressSnapshot& snap) const {
+void SphCloud::sizeSnapshot(StressSnapshot& snap, std::size_t nSigma) const {
     const std::size_t n = f_.nSoil;
-    snap.sigma.resize(n);
+    snap.sigma.resize(nSigma ? nSigma : n);
     for (const auto& kv : f_.scalarState) snap.scalar[kv.first].resize(n);
     for (const auto& kv : f_.tensorState) snap.tensor[kv.first].resize(n);
 }
@@ -659,26 +677,37 @@ void SphCloud::restoreStress(const StressSnapshot& snap) {
 void SphCloud::predictStress(double dt) {
     Stopwatch sw(times_.constitutive);
     // the snapshot and the update in one parallel region: each thread keeps and then updates
-    // the particles of its constitutive range (a material's members of thread t lie in it)
-    sizeSnapshot(predicted0_);
+    // the particles of its constitutive range (a material's members of thread t lie in it).
+    // sigma is kept whole (walls and images too), so that unpredictStress can swap it back
+    const std::size_t n = f_.nSoil;
+    sizeSnapshot(predicted0_, f_.sigma.size());
     sizeStressTimers();
     forSoilRanges([&](int t, long, long) {
         copyToSnapshot(predicted0_, stressRanges_[t], stressRanges_[t + 1]); // the particles this thread updates
+        if (t == 0) std::copy(f_.sigma.begin() + n, f_.sigma.end(), predicted0_.sigma.begin() + n);
         updateThreadStress(t, dt);
     });
 }
 
 void SphCloud::unpredictStress() {
     Stopwatch sw(times_.constitutive);
-    restoreStress(predicted0_);
+    // the state before the prediction back by exchanging the arrays, not copying them: the
+    // snapshot holds the predicted values until the next prediction overwrites them
+    f_.sigma.swap(predicted0_.sigma);
+    for (auto& kv : f_.scalarState) kv.second.swap(predicted0_.scalar.at(kv.first));
+    for (auto& kv : f_.tensorState) kv.second.swap(predicted0_.tensor.at(kv.first));
 }
 
 void SphCloud::moveWalls(double dt) {
     // prescribed motion; a wall at rest is passed over once its particles have been set at rest
     if (wallAtRest_.size() != wallParams_.size()) wallAtRest_.assign(wallParams_.size(), 0);
+    const std::vector<Vec3>& xBuild = nl_.positionsAtBuild();
+    const double lim2 = nl_.rebuildDistance2();
+    wallMovedFar_ = false; // (a wall that does not move keeps the answer of the last check)
     bool anyMoving = false;
     for (std::size_t w = 0; w < wallParams_.size(); ++w)
         anyMoving = anyMoving || !wallAtRest_[w] || wallParams_[w].rotates || mag2(wallParams_[w].velocity) > 0;
+    if (anyMoving) wallsPacked_ = false;
     for (std::size_t k = 0; anyMoving && k < f_.nWall; ++k) {
         const std::size_t i = f_.nSoil + k;
         const WallPairParams& w = wallParams_[f_.material[i]];
@@ -692,6 +721,7 @@ void SphCloud::moveWalls(double dt) {
             f_.x[i] += dt * w.velocity;
             f_.v[i] = w.velocity;
         }
+        if (i < xBuild.size() && mag2(f_.x[i] - xBuild[i]) > lim2) wallMovedFar_ = true;
     }
     for (std::size_t w = 0; w < wallParams_.size(); ++w) {
         if (mag2(wallParams_[w].velocity) > 0) guard_.translate(static_cast<int>(w), dt * wallParams_[w].velocity);
@@ -710,6 +740,7 @@ long SphCloud::driftRange(double dt, long b, long e, bool guard) {
 
 void SphCloud::drift(double dt) {
     Stopwatch sw(times_.integration);
+    checks_ = StepChecks{};
     moveWalls(dt); // walls first, so the soil is kept out of where they are now
     const bool guard = !guard_.planes().empty();
     std::vector<long> threadHits(ranges_.size(), 0);
@@ -726,6 +757,7 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     moveWalls(dtDrift);
     const bool guard = !guard_.planes().empty();
     std::vector<long> threadHits(ranges_.size(), 0);
+    std::vector<StepChecks> threadChecks(ranges_.size());
     sizeStressTimers();
     const double stress0 = times_.constitutiveThreads[0]; // thread 0's share splits the region between the timers
     double masterTotal = 0;
@@ -734,10 +766,21 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
         kickRange(dtKick, b, e);
         updateThreadStress(t, dtKick);
         threadHits[t] += driftRange(dtDrift, b, e, guard);
+        tallyRange(b, e, threadChecks[t]);
         if (t == 0) masterTotal = now() - a0;
     });
     const double masterStress = times_.constitutiveThreads[0] - stress0;
     for (long h : threadHits) wallCorrections_ += h;
+    // the next step's stable step and rebuild check (max and or: the same for any split)
+    checks_ = StepChecks{};
+    checks_.boundsValid = true;
+    checks_.movedKnown = nl_.nBuilds() > 0 && nl_.positionsAtBuild().size() >= f_.nSoil + f_.nWall;
+    checks_.moved = wallMovedFar_;
+    for (const StepChecks& c : threadChecks) {
+        checks_.cMax = std::max(checks_.cMax, c.cMax);
+        checks_.aMax = std::max(checks_.aMax, c.aMax);
+        checks_.moved = checks_.moved || c.moved;
+    }
     const double total = now() - t0;
     const double stress = masterTotal > 0 ? total * masterStress / masterTotal : 0.0;
     times_.constitutive += stress;
@@ -754,6 +797,7 @@ void SphCloud::saveState() {
 
 void SphCloud::restoreState() {
     Stopwatch sw(times_.integration);
+    checks_.boundsValid = false;
     std::copy(v0_.begin(), v0_.end(), f_.v.begin());
     std::copy(rho0_.begin(), rho0_.end(), f_.rho.begin());
     restoreStress(saved0_);
@@ -762,6 +806,7 @@ void SphCloud::restoreState() {
 void SphCloud::setWallTime(double t) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         auto* g = dynamic_cast<const GhostParticles*>(walls_[w].get());
+        if (g && (g->rampsRotation() || g->timeDependent())) wallsPacked_ = false; // their velocities change
         if (g && g->rampsRotation()) {
             // omega of this step; the particles' velocities follow, so a restart sees what the
             // uninterrupted run saw
@@ -781,6 +826,7 @@ void SphCloud::setWallTime(double t) {
 }
 
 void SphCloud::evolve(double dt) {
+    checks_.boundsValid = false; // (the rebuild check stays: the step's first evaluation uses it)
     if (auto* cs = dynamic_cast<ConservativeSmoothing*>(tensile_.get())) {
         ensureNeighbours();
         Stopwatch sw(times_.integration);
@@ -794,21 +840,52 @@ void SphCloud::evolve(double dt) {
     integrator_->step(*this, dt);
 }
 
-double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
-    double cMax = 0, aMax = 0;
-    const long n = static_cast<long>(f_.nSoil);
+double SphCloud::signalSpeed(long i, bool corrected) const {
     // the corrected momentum equation stiffens a particle by up to the largest eigenvalue of
     // B^-1 (> 1 at free surfaces): its signal speed grows by the square root of it (Gershgorin
     // bound, the largest absolute row sum)
+    const double c = soundSpeed_[f_.material[i]] + mag(f_.v[i]);
+    return corrected ? c * std::sqrt(std::max(rowSumBound(Binv_[i]), 1.0)) : c;
+}
+
+void SphCloud::tallyRange(long b, long e, StepChecks& s) const {
+    // after the drift: the maxima of stableDeltaT and the rebuild check, for [b, e). Without the
+    // correction, max (c_m + |v|) = c_m + sqrt(max |v|^2) per material, and max |a| =
+    // sqrt(max |a|^2), exactly (sqrt and + round monotonically): no square root per particle
     const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
-#pragma omp parallel for reduction(max : cMax, aMax) schedule(static)
-    for (long i = 0; i < n; ++i) {
-        double c = soundSpeed_[f_.material[i]] + mag(f_.v[i]);
-        if (corrected) {
-            c *= std::sqrt(std::max(rowSumBound(Binv_[i]), 1.0));
+    const std::vector<Vec3>& xBuild = nl_.positionsAtBuild();
+    const double lim2 = nl_.rebuildDistance2();
+    const long nb = std::min(e, static_cast<long>(xBuild.size()));
+    bool moved = nb < e;
+    for (long i = b; i < nb; ++i) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
+    double cMax = 0, a2Max = 0;
+    if (corrected) {
+        for (long i = b; i < e; ++i) cMax = std::max(cMax, signalSpeed(i, true));
+    } else {
+        std::vector<double> v2Max(soundSpeed_.size(), -1.0);
+        for (long i = b; i < e; ++i) {
+            const double v2 = mag2(f_.v[i]);
+            double& m = v2Max[f_.material[i]];
+            if (v2 > m) m = v2;
         }
-        cMax = std::max(cMax, c);
-        aMax = std::max(aMax, mag(f_.dvdt[i]));
+        for (std::size_t m = 0; m < v2Max.size(); ++m)
+            if (v2Max[m] >= 0) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
+    }
+    for (long i = b; i < e; ++i) a2Max = std::max(a2Max, mag2(f_.dvdt[i]));
+    s.cMax = cMax; s.aMax = std::sqrt(a2Max); s.moved = moved;
+}
+
+double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
+    double cMax = checks_.cMax, aMax = checks_.aMax; // gathered by the last kickStressDrift
+    if (!checks_.boundsValid) {
+        cMax = 0; aMax = 0;
+        const long n = static_cast<long>(f_.nSoil);
+        const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
+#pragma omp parallel for reduction(max : cMax, aMax) schedule(static)
+        for (long i = 0; i < n; ++i) {
+            cMax = std::max(cMax, signalSpeed(i, corrected));
+            aMax = std::max(aMax, mag(f_.dvdt[i]));
+        }
     }
     const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;
     const double dtF = aMax > 0 ? forceCourant_ * std::sqrt(h_ / aMax) : 1e30;

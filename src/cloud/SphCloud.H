@@ -57,6 +57,7 @@ struct CloudGeometry {
 struct PhaseTimes {
     double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
     std::vector<double> interactionThreads; ///< busy seconds of each thread in the pair loop
+    std::vector<double> interactionWork;    ///< modelled pair work each thread did (pairCostPrefix units)
     std::vector<double> constitutiveThreads; ///< busy seconds of each thread in the constitutive updates (they balance stressRanges_)
 };
 
@@ -104,7 +105,7 @@ public:
     // ---- access ----
     const std::string& name() const { return name_; }
     const ParticleFields& fields() const { return f_; }
-    ParticleFields& fields() { return f_; }
+    ParticleFields& fields() { checks_ = StepChecks{}; wallsPacked_ = false; return f_; } // a change from outside: nothing gathered holds
     const CloudGeometry& geometry() const { return geom_; }
     int dim() const { return geom_.dim; }
     double h() const { return h_; }
@@ -187,6 +188,7 @@ private:
     std::vector<double> costPrefix_;    ///< modelled pair work per centre (prefix sums)
     std::vector<double> threadScale_;   ///< measured cost per modelled unit, per thread
     std::vector<double> busyAtBalance_; ///< thread busy times at the last balance
+    std::vector<double> workAtBalance_; ///< thread work (modelled units) at the last balance
     /// soil indices per thread for the constitutive update: contiguous like ranges_, but balanced
     /// by the update's own measured times (its cost lies in the yielding particles, not in the pairs)
     std::vector<long> stressRanges_;
@@ -202,10 +204,25 @@ private:
         std::map<std::string, std::vector<SymmTensor>> tensor;
     };
     void snapshotStress(StressSnapshot& snap);
-    void sizeSnapshot(StressSnapshot& snap) const;
+    void sizeSnapshot(StressSnapshot& snap, std::size_t nSigma = 0) const; ///< nSigma 0: the soil's
     void copyToSnapshot(StressSnapshot& snap, long b, long e) const;
     void moveWalls(double dt);
     long driftRange(double dt, long b, long e, bool guard);
+    /// What kickStressDrift gathers for the next step on its way through the particles, so that
+    /// neither the stable step nor the rebuild check needs a pass (and a parallel region) of
+    /// its own: the maxima of stableDeltaT and whether a particle moved past half the skin.
+    /// Any other change of the state drops them (evolve, the rates, kick, drift, fields()).
+    struct StepChecks {
+        bool boundsValid = false; ///< cMax, aMax are those of the state now
+        double cMax = 0, aMax = 0;
+        bool movedKnown = false;  ///< moved answers needsRebuild for the positions now
+        bool moved = false;
+    };
+    StepChecks checks_;
+    bool wallMovedFar_ = false; ///< moveWalls: a moved wall particle is past half the skin
+    bool wallsPacked_ = false;  ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
+    double signalSpeed(long i, bool corrected) const;
+    void tallyRange(long b, long e, StepChecks& c) const;
     void kickRange(double dt, long b, long e);
     void updateThreadStress(int t, double dt);
     void sizeStressTimers();

@@ -10,7 +10,7 @@ namespace sgf {
 
 bool NeighbourList::needsRebuild(const std::vector<Vec3>& x, std::size_t nCheck) const {
     if (nBuilds_ == 0 || nCheck > xAtBuild_.size() || nCheck > x.size()) return true;
-    const double lim2 = 0.25 * skin_ * skin_;
+    const double lim2 = rebuildDistance2();
     const long n = static_cast<long>(nCheck);
     int moved = 0;
 #pragma omp parallel for reduction(| : moved) schedule(static)
@@ -57,8 +57,10 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
     const long nCells = nc[0] * nc[1] * nc[2];
 
     // counting sort of particles into cells (stable: increasing index within a cell)
-    std::vector<long> cellOf(n);
-    std::vector<std::size_t> cellStart(nCells + 1, 0);
+    std::vector<long>& cellOf = cellOf_;
+    std::vector<std::size_t>& cellStart = cellStart_;
+    cellOf.resize(n);
+    cellStart.assign(nCells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         long c[3] = {0, 0, 0};
         for (int d = 0; d < D; ++d)
@@ -67,16 +69,17 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
         ++cellStart[cellOf[i] + 1];
     }
     for (long c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
-    std::vector<int> sorted(n);
-    {
-        std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) sorted[fill[cellOf[i]]++] = static_cast<int>(i);
-    }
+    std::vector<int>& sorted = sorted_;
+    sorted.resize(n);
+    cellFill_.assign(cellStart.begin(), cellStart.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[cellFill_[cellOf[i]]++] = static_cast<int>(i);
 
     // per-thread chunks of centres, concatenated afterwards
     const int nThreads = omp_get_max_threads();
-    std::vector<std::vector<int>> chunkCand(nThreads);
-    std::vector<std::vector<std::size_t>> chunkCount(nThreads);
+    chunkCand_.resize(nThreads);
+    chunkCount_.resize(nThreads);
+    auto& chunkCand = chunkCand_;
+    auto& chunkCount = chunkCount_;
     const long nCen = static_cast<long>(nCentres_);
 #pragma omp parallel num_threads(nThreads)
     {
@@ -85,6 +88,7 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
         auto& cand = chunkCand[t];
         auto& cnt = chunkCount[t];
         cnt.assign(e - b, 0);
+        cand.clear();
         cand.reserve((e - b) * (D == 2 ? 24 : 64));
         for (long i = b; i < e; ++i) {
             const Vec3 xi = x[i];

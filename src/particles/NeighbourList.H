@@ -36,6 +36,10 @@ public:
     double cutoff() const { return cutoff_; }
     double skin() const { return skin_; }
     long nBuilds() const { return nBuilds_; }
+    /// Positions at the last build, and the squared distance (skin/2)^2 past which needsRebuild
+    /// says yes: for a caller that checks the particles as it moves them.
+    const std::vector<Vec3>& positionsAtBuild() const { return xAtBuild_; }
+    double rebuildDistance2() const { return 0.25 * skin_ * skin_; }
     /// Largest candidate count of one centre (for per-thread work buffers).
     std::size_t maxCandidates() const { return maxCandidates_; }
 
@@ -50,6 +54,13 @@ private:
     long nBuilds_ = 0;
     std::size_t maxCandidates_ = 0;
     int dim_ = 3;
+    // work arrays of a build, kept between builds: allocating them anew (large blocks are
+    // mapped and unmapped each time) costs page faults that the threads take one at a time
+    std::vector<long> cellOf_;
+    std::vector<std::size_t> cellStart_, cellFill_;
+    std::vector<int> sorted_;
+    std::vector<std::vector<int>> chunkCand_;
+    std::vector<std::vector<std::size_t>> chunkCount_;
 };
 
 } // namespace sgf
