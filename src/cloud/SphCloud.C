@@ -425,7 +425,7 @@ void SphCloud::ensureNeighbours() {
     if (rebuild) {
         if (!periodic_.empty()) wrapPeriodic();
         rebuildImages();
-        nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim);
+        nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim, ranges_);
         costPrefix_ = pairCostPrefix(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall));
         rebalance(false);
     }
@@ -750,9 +750,10 @@ void SphCloud::drift(double dt) {
 
 void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     // kick, updateStress and drift in one parallel region: every step of it is per particle, so
-    // the result is that of the three calls. The kick and drift (v, rho, x) work on the thread's
-    // pair-loop range and the update (sigma and the model state, from the rates) on its
-    // constitutive range: different fields, so the two ranges need not agree
+    // the result is that of the three calls. The kick and drift (v, rho, x: one pass, which also
+    // gathers the next step's checks) work on the thread's pair-loop range and the update (sigma
+    // and the model state, from the rates) on its constitutive range: different fields, so the
+    // two ranges need not agree
     const double t0 = now();
     moveWalls(dtDrift);
     const bool guard = !guard_.planes().empty();
@@ -763,10 +764,8 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     double masterTotal = 0;
     forSoilRanges([&](int t, long b, long e) {
         const double a0 = now();
-        kickRange(dtKick, b, e);
-        updateThreadStress(t, dtKick);
-        threadHits[t] += driftRange(dtDrift, b, e, guard);
-        tallyRange(b, e, threadChecks[t]);
+        threadHits[t] += advanceRange(dtKick, dtDrift, b, e, guard, threadChecks[t]);
+        updateThreadStress(t, dtKick); // (reads the rates and sigma: neither x, v nor rho)
         if (t == 0) masterTotal = now() - a0;
     });
     const double masterStress = times_.constitutiveThreads[0] - stress0;
@@ -848,31 +847,38 @@ double SphCloud::signalSpeed(long i, bool corrected) const {
     return corrected ? c * std::sqrt(std::max(rowSumBound(Binv_[i]), 1.0)) : c;
 }
 
-void SphCloud::tallyRange(long b, long e, StepChecks& s) const {
-    // after the drift: the maxima of stableDeltaT and the rebuild check, for [b, e). Without the
-    // correction, max (c_m + |v|) = c_m + sqrt(max |v|^2) per material, and max |a| =
-    // sqrt(max |a|^2), exactly (sqrt and + round monotonically): no square root per particle
+long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& s) {
+    // kick, drift and the next step's checks in one pass over [b, e): the maxima of stableDeltaT
+    // and the rebuild check. Without the correction, max (c_m + |v|) = c_m + sqrt(max |v|^2) per
+    // material and max |a| = sqrt(max |a|^2), exactly (sqrt and + round monotonically): no square
+    // root per particle
     const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
     const std::vector<Vec3>& xBuild = nl_.positionsAtBuild();
     const double lim2 = nl_.rebuildDistance2();
     const long nb = std::min(e, static_cast<long>(xBuild.size()));
     bool moved = nb < e;
-    for (long i = b; i < nb; ++i) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
     double cMax = 0, a2Max = 0;
-    if (corrected) {
-        for (long i = b; i < e; ++i) cMax = std::max(cMax, signalSpeed(i, true));
-    } else {
-        std::vector<double> v2Max(soundSpeed_.size(), -1.0);
-        for (long i = b; i < e; ++i) {
+    std::vector<double> v2Max(soundSpeed_.size(), -1.0);
+    long hits = 0;
+    for (long i = b; i < e; ++i) {
+        f_.v[i] += dtKick * f_.dvdt[i];
+        f_.rho[i] += dtKick * f_.drhodt[i];
+        f_.x[i] += dtDrift * f_.v[i];
+        if (guard) hits += guard_.apply(f_.x[i], f_.v[i]);
+        if (i < nb) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
+        if (corrected) {
+            cMax = std::max(cMax, signalSpeed(i, true));
+        } else {
             const double v2 = mag2(f_.v[i]);
             double& m = v2Max[f_.material[i]];
             if (v2 > m) m = v2;
         }
-        for (std::size_t m = 0; m < v2Max.size(); ++m)
-            if (v2Max[m] >= 0) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
+        a2Max = std::max(a2Max, mag2(f_.dvdt[i]));
     }
-    for (long i = b; i < e; ++i) a2Max = std::max(a2Max, mag2(f_.dvdt[i]));
+    for (std::size_t m = 0; m < v2Max.size(); ++m)
+        if (v2Max[m] >= 0) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
     s.cMax = cMax; s.aMax = std::sqrt(a2Max); s.moved = moved;
+    return hits;
 }
 
 double SphCloud::stableDeltaT(double courant, std::string& limiter) const {

@@ -222,7 +222,7 @@ private:
     bool wallMovedFar_ = false; ///< moveWalls: a moved wall particle is past half the skin
     bool wallsPacked_ = false;  ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
     double signalSpeed(long i, bool corrected) const;
-    void tallyRange(long b, long e, StepChecks& c) const;
+    long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     void kickRange(double dt, long b, long e);
     void updateThreadStress(int t, double dt);
     void sizeStressTimers();

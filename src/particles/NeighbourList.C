@@ -19,16 +19,14 @@ bool NeighbourList::needsRebuild(const std::vector<Vec3>& x, std::size_t nCheck)
 }
 
 void NeighbourList::build(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff,
-                          double skin, int dim) {
+                          double skin, int dim, const std::vector<long>& split) {
     nCentres_ = nCentres; cutoff_ = cutoff; skin_ = skin; dim_ = dim;
-    if (dim == 2) buildImpl<2>(x); else buildImpl<3>(x);
-    countMax();
-    xAtBuild_ = x;
+    if (dim == 2) buildImpl<2>(x, split); else buildImpl<3>(x, split);
     ++nBuilds_;
 }
 
 template <int D>
-void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
+void NeighbourList::buildImpl(const std::vector<Vec3>& x, const std::vector<long>& split) {
     const std::size_t n = x.size();
     const double rc = cutoff_ + skin_, rc2 = rc * rc;
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -74,19 +72,39 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
     cellFill_.assign(cellStart.begin(), cellStart.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[cellFill_[cellOf[i]]++] = static_cast<int>(i);
 
-    // per-thread chunks of centres, concatenated afterwards
-    const int nThreads = omp_get_max_threads();
+    // per-thread chunks of centres, then each thread copies its chunk into the list: a thread's
+    // part of the list (and of xAtBuild) is written by that thread, which is the one that reads
+    // it in the pair loop (and the rebuild check); a copy by one thread for all would leave the
+    // other's part in the wrong cache, and it pays for that at every write to it
+    const long nCen = static_cast<long>(nCentres_);
+    const bool given = split.size() >= 2 && split.front() == 0 && split.back() == nCen &&
+                       std::is_sorted(split.begin(), split.end());
+    const int nThreads = given ? static_cast<int>(split.size()) - 1 : omp_get_max_threads();
     chunkCand_.resize(nThreads);
     chunkCount_.resize(nThreads);
     auto& chunkCand = chunkCand_;
     auto& chunkCount = chunkCount_;
-    const long nCen = static_cast<long>(nCentres_);
+    std::vector<std::size_t> chunkStart(nThreads + 1, 0), chunkMax(nThreads, 0);
+    offsets_.resize(nCentres_ + 1);
+    offsets_[0] = 0;
+    xAtBuild_.resize(n);
+    const auto rangeOf = [&](int t, long& b, long& e) {
+        b = given ? split[t] : nCen * t / nThreads;
+        e = given ? split[t + 1] : nCen * (t + 1) / nThreads;
+    };
 #pragma omp parallel num_threads(nThreads)
     {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        const long b = nCen * t / nt, e = nCen * (t + 1) / nt;
-        auto& cand = chunkCand[t];
-        auto& cnt = chunkCount[t];
+    for (int t = omp_get_thread_num(); t < nThreads; t += omp_get_num_threads()) { // (a smaller team covers all)
+        long b, e;
+        rangeOf(t, b, e);
+        // the thread's buffers are moved into vectors of its own while it fills them: the
+        // vectors' headers lie side by side in chunkCand, and a push_back of each thread to
+        // the same cache line would make them fight over it
+        std::vector<int> cand;
+        std::vector<std::size_t> cnt;
+        cand.swap(chunkCand[t]);
+        cnt.swap(chunkCount[t]);
+        std::size_t most = 0;
         cnt.assign(e - b, 0);
         cand.clear();
         cand.reserve((e - b) * (D == 2 ? 24 : 64));
@@ -118,18 +136,30 @@ void NeighbourList::buildImpl(const std::vector<Vec3>& x) {
             }
             std::sort(cand.begin() + start, cand.end());
             cnt[i - b] = cand.size() - start;
+            most = std::max(most, cnt[i - b]);
         }
+        chunkMax[t] = most;
+        cand.swap(chunkCand[t]);
+        cnt.swap(chunkCount[t]);
     }
-    offsets_.assign(nCentres_ + 1, 0);
-    std::size_t total = 0;
-    for (int t = 0; t < nThreads; ++t) total += chunkCand[t].size();
-    candidates_.resize(total);
-    std::size_t pos = 0, centre = 0;
-    for (int t = 0; t < nThreads; ++t) {
-        std::copy(chunkCand[t].begin(), chunkCand[t].end(), candidates_.begin() + pos);
-        pos += chunkCand[t].size();
-        for (std::size_t c : chunkCount[t]) { offsets_[centre + 1] = offsets_[centre] + c; ++centre; }
+#pragma omp barrier
+#pragma omp single
+    {
+        for (int t = 0; t < nThreads; ++t) chunkStart[t + 1] = chunkStart[t] + chunkCand[t].size();
+        candidates_.resize(chunkStart[nThreads]);
     }
+    for (int t = omp_get_thread_num(); t < nThreads; t += omp_get_num_threads()) {
+        long b, e;
+        rangeOf(t, b, e);
+        std::copy(chunkCand[t].begin(), chunkCand[t].end(), candidates_.begin() + chunkStart[t]);
+        std::size_t o = chunkStart[t];
+        for (long i = b; i < e; ++i) offsets_[i + 1] = (o += chunkCount[t][i - b]);
+        std::copy(x.begin() + b, x.begin() + e, xAtBuild_.begin() + b);
+        if (t == 0) std::copy(x.begin() + nCen, x.end(), xAtBuild_.begin() + nCen); // walls, images
+    }
+    }
+    maxCandidates_ = 0;
+    for (std::size_t m : chunkMax) maxCandidates_ = std::max(maxCandidates_, m);
 }
 
 void NeighbourList::countMax() {

@@ -22,8 +22,11 @@ namespace sgf {
 
 class NeighbourList {
 public:
-    /// Build candidate lists for particles [0, nCentres) among all of x.
-    void build(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff, double skin, int dim);
+    /// Build candidate lists for particles [0, nCentres) among all of x. `split` (optional:
+    /// nThreads + 1 bounds from 0 to nCentres) gives each thread its centres, e.g. the pair loop's
+    /// ranges, which are balanced by cost; the list does not depend on it.
+    void build(const std::vector<Vec3>& x, std::size_t nCentres, double cutoff, double skin, int dim,
+               const std::vector<long>& split = {});
     /// True when one of the first nCheck particles moved more than skin/2 since the
     /// last build (or the list was never built).
     bool needsRebuild(const std::vector<Vec3>& x, std::size_t nCheck) const;
@@ -44,7 +47,7 @@ public:
     std::size_t maxCandidates() const { return maxCandidates_; }
 
 private:
-    template <int D> void buildImpl(const std::vector<Vec3>& x);
+    template <int D> void buildImpl(const std::vector<Vec3>& x, const std::vector<long>& split);
     void countMax();
     std::size_t nCentres_ = 0;
     double cutoff_ = 0, skin_ = 0;
