@@ -23,7 +23,9 @@ print('# Performance\n')
 print('Produced by `benchmarks/run` (commit %s, %s build) on %s, 2 cores, `OMP_NUM_THREADS` as listed.'
       % (rev, flags, cpu or 'this machine'))
 print('Rates are soil particle-steps per second (wall particles are extra work, listed); short runs are the')
-print('best of 3, the anchor runs the best of 2. Phase times are the solver\'s own end-of-run summary. Cases: `benchmarks/cases/`.\n')
+print('best of 3, the anchor runs the best of 2, with 1 and 2 threads taking turns (the VM\'s speed drifts over minutes).')
+print('Phase times are the solver\'s own end-of-run summary. Cases: `benchmarks/cases/`. How the thread efficiency is')
+print('measured, and what limits it: [threadEfficiency.md](threadEfficiency.md).\n')
 
 print('## Throughput (targets of issue #2: 2-D >= 4.5 M/s, 3-D >= 1.5 M/s on 2 cores, >= 90 % thread efficiency)\n')
 print('| case | threads | soil particles | wall particles | steps | wall [s] | M particle-steps/s | per core | thread efficiency |')
