@@ -30,26 +30,30 @@ def ramp_time(path='constant/loading'):
     return float(m.group(1)) if m else 0.0
 
 
-def blade_as_drawn(n_soil):
-    """The blade as its particles draw it: diameter 2 (r_max + s/2) and height (z range + s), s the
-    spacing of its particles (the soil's for lattice points, its own for a filled region). With
-    four rows of the soil's spacing, a coarse blade reaches further than the real 2.5 cm (README)."""
+def blade_as_drawn():
+    """The blade as its particles draw it: each arm reaches x_tip + s/2 along its own axis (x_tip the
+    outermost particle centre, s the spacing of the blade's particles: the soil's for lattice points,
+    its own for a filled region), and its height is the z range + s. Returns (d, h, f) with d = 2
+    (x_tip + s/2) and f the factor that turns Eq. 3-62 with the real 2.5 x 5 cm into Eq. 3-62 with
+    the drawn blade (README, "Where the blade's edge sits"), or None without a blade."""
     try:
         w = sgfcase.read_cloud('.', '0', cloud='walls')
     except Exception:
-        return
+        return None
     x = w['positions']
     r = np.hypot(x[:, 0], x[:, 1])
     ids = [k for k in np.unique(w['wallId']) if r[w['wallId'] == k].max() < 1.2 * D_BLADE]
     b = np.isin(w['wallId'], ids)
     if not b.any():
-        return
+        return None
     z = np.unique(np.round(x[b, 2], 9))
     s = (z[-1] - z[0]) / (len(z) - 1) if len(z) > 1 else 0.0
-    d, h = 2 * (r[b].max() + s / 2), z[-1] - z[0] + s
-    print('  the blade as drawn: %d particles, diameter %.2f cm, height %.2f cm (real %.2f x %.2f cm); Eq. 3-62 with'
-          ' the drawn blade would give %.3f of the Su below' % (b.sum(), 100 * d, 100 * h, 100 * D_BLADE, 100 * H_BLADE,
-          (D_BLADE ** 2 * (H_BLADE / 2 + D_BLADE / 6)) / (d * d * (h / 2 + d / 6))))
+    tip = np.maximum(np.abs(x[b, 0]), np.abs(x[b, 1])).max()
+    d, h = 2 * (tip + s / 2), z[-1] - z[0] + s
+    f = (D_BLADE ** 2 * (H_BLADE / 2 + D_BLADE / 6)) / (d * d * (h / 2 + d / 6))
+    print('  the blade as drawn: %d particles, diameter %.3f cm, height %.2f cm (real %.2f x %.2f cm): Su with the'
+          ' drawn blade is %.3f of Su with the real one' % (b.sum(), 100 * d, 100 * h, 100 * D_BLADE, 100 * H_BLADE, f))
+    return d, h, f
 
 
 def one(name, omega):
@@ -72,24 +76,30 @@ def one(name, omega):
     r_out = r[o][np.searchsorted(cum, 0.8 * cum[-1])] if cum[-1] > 0 else float('nan')
     wall = sgfcase.wall_time()
     print('vaneShear %s: %d particles, %.2f rad/s' % (name, len(x0), omega))
-    blade_as_drawn(c['positions'].shape[0])
-    print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa)'
-          % (su[k] / 1e3, 100 * periph[k]))
-    print('  Su at the end (%.1f cm) %.2f kPa; 80 %% of the plastic strain within r = %.2f cm (blade radius %.2f cm)'
-          % (100 * periph[-1], su[-1] / 1e3, 100 * r_out, 100 * D_BLADE / 2))
+    drawn = blade_as_drawn()
+    f = drawn[2] if drawn else float('nan')
+    print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa); with the drawn'
+          ' blade %.2f kPa' % (su[k] / 1e3, 100 * periph[k], f * su[k] / 1e3))
+    print('  Su at the end (%.1f cm) %.2f kPa (with the drawn blade %.2f kPa); 80 %% of the plastic strain within'
+          ' r = %.2f cm (blade radius %.2f cm)' % (100 * periph[-1], su[-1] / 1e3, f * su[-1] / 1e3, 100 * r_out,
+                                                  100 * D_BLADE / 2))
     print('  wall time %.0f s' % wall)
-    with open('validation/result.txt', 'w') as f:
-        f.write('%s %g %.2f %.5f %.2f %.5f %.1f\n' % (name, omega, su[k], periph[k], su[-1], r_out, wall))
+    with open('validation/result.txt', 'w') as fo:
+        fo.write('%s %g %.2f %.5f %.2f %.5f %.1f %.4f\n' % (name, omega, su[k], periph[k], su[-1], r_out, wall, f))
     np.savetxt('validation/curve.txt', np.c_[periph, su], header='peripheral_displacement[m] Su[Pa]')
     return True
 
 
 def short_name(run):
-    """'dx0.002-w0.4-s100-r0.2-breal' -> 'real, 0.2 cm' (the drawing of the blade and the spacing)."""
+    """'dx0.002-w0.4-s100-r0.2-breal' -> 'real, 0.2 cm' (the drawing of the blade and the spacing);
+    '...-breal-e0.012' -> 'real drawn to 1.2 cm, 0.2 cm'."""
     import re
     dx = re.match(r'dx([0-9.eE+-]+)-', run)
-    b = re.search(r'-b([a-z]+)$', run)
-    return '%s, %.3g cm' % (b.group(1) if b else 'rows', 100 * float(dx.group(1))) if dx else run
+    b = re.search(r'-b([a-z]+)(?:-e([0-9.eE+-]+))?$', run)
+    drawing = b.group(1) if b else 'rows'
+    if b and b.group(2):
+        drawing += ' drawn to %.4g cm' % (100 * float(b.group(2)))
+    return '%s, %.3g cm' % (drawing, 100 * float(dx.group(1))) if dx else run
 
 
 def summary(path, label):
@@ -97,15 +107,18 @@ def summary(path, label):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     rows = [l.split() for l in open(path) if l.strip()]
-    print('| run | rate | peak Su | at | Su at the end | 80 % of epsilonP within r | wall time |')
-    print('|---|---|---|---|---|---|---|')
+    print('| run | rate | peak Su | at | Su at the end | with the drawn blade: peak / end | 80 % of epsilonP within r | wall time |')
+    print('|---|---|---|---|---|---|---|---|')
     fig, axs = plt.subplots(1, 2 if label == 'rates' else 1, figsize=(10 if label == 'rates' else 6, 4))
     ax = axs[0] if label == 'rates' else axs
-    for name, om, pk, pkd, end, rout, wall in rows:
-        print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f cm | %.0f s |'
-              % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, 100 * float(rout), float(wall)))
+    for row in rows:
+        name, om, pk, pkd, end, rout, wall = row[:7]
+        f = float(row[7]) if len(row) > 7 else float('nan')  # (older results have no drawn-blade factor)
+        print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f / %.2f kPa | %.2f cm | %.0f s |'
+              % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, f * float(pk) / 1e3,
+                 f * float(end) / 1e3, 100 * float(rout), float(wall)))
         cv = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
-        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=short_name(name) if label == 'blades' else name)
+        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=short_name(name) if label in ('blades', 'edges') else name)
     ax.axhline(SU_PEAK_04 / 1e3, color='k', ls='--', lw=0.8, label='Wartman peak at 0.4 rad/s')
     ax.set_xlabel('peripheral displacement [cm]')
     ax.set_ylabel('Su [kPa]')
