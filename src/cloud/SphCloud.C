@@ -581,10 +581,7 @@ std::string SphCloud::loopVariant() const {
 }
 
 void SphCloud::kickRange(double dt, long b, long e) {
-    for (long i = b; i < e; ++i) {
-        f_.v[i] += dt * f_.dvdt[i];
-        f_.rho[i] += dt * f_.drhodt[i];
-    }
+    for (long i = b; i < e; ++i) kickOne(i, dt);
 }
 
 void SphCloud::updateThreadStress(int t, double dt) {
@@ -731,10 +728,7 @@ void SphCloud::moveWalls(double dt) {
 
 long SphCloud::driftRange(double dt, long b, long e, bool guard) {
     long h = 0;
-    for (long i = b; i < e; ++i) {
-        f_.x[i] += dt * f_.v[i];
-        if (guard) h += guard_.apply(f_.x[i], f_.v[i]);
-    }
+    for (long i = b; i < e; ++i) h += driftOne(i, dt, guard);
     return h;
 }
 
@@ -861,10 +855,8 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     std::vector<double> v2Max(soundSpeed_.size(), -1.0);
     long hits = 0;
     for (long i = b; i < e; ++i) {
-        f_.v[i] += dtKick * f_.dvdt[i];
-        f_.rho[i] += dtKick * f_.drhodt[i];
-        f_.x[i] += dtDrift * f_.v[i];
-        if (guard) hits += guard_.apply(f_.x[i], f_.v[i]);
+        kickOne(i, dtKick);
+        hits += driftOne(i, dtDrift, guard);
         if (i < nb) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
         if (corrected) {
             cMax = std::max(cMax, signalSpeed(i, true));

@@ -224,6 +224,15 @@ private:
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     void kickRange(double dt, long b, long e);
+    /// One particle's kick (v, rho) and drift (x, then out of a wall plane: returns 1 if put back).
+    void kickOne(long i, double dt) {
+        f_.v[i] += dt * f_.dvdt[i];
+        f_.rho[i] += dt * f_.drhodt[i];
+    }
+    int driftOne(long i, double dt, bool guard) {
+        f_.x[i] += dt * f_.v[i];
+        return guard && guard_.apply(f_.x[i], f_.v[i]) ? 1 : 0;
+    }
     void updateThreadStress(int t, double dt);
     void sizeStressTimers();
     void restoreStress(const StressSnapshot& snap);
