@@ -1,22 +1,33 @@
 #!/bin/bash
 # The vaneShear tutorial at dx = 1 cm, 0.4 rad/s, half a radian of rotation: rotating ghost blade
-# made from a region, surface pressure on top, wallLoads torque -> Su. The peak Su within 10 % of
-# 6.4 kPa (the case's peak cohesion is calibrated at 0.5 cm on Wartman's 5.02 kPa; 1 cm gives more), softening
-# after the peak (Su at the end below 80 % of the peak), and the plastic strain in a band at the
-# blade (80 % of it within 3.5 cm of the axis; the container is at 5 cm). The blade as drawn at 1 cm
-# (arms to 1.5 + 0.5 cm, 5 cm high) turns Su into f = 0.3598 of itself (Eq. 3-62 with d = 4 cm).
+# made from a region, surface pressure on top, wallLoads torque -> Su. As in the tutorial's Allrun,
+# validate.py --set-blade writes the blade as drawn into wallLoads (at 1 cm its arms reach
+# 1.5 + 0.5 cm and it is 5 cm high: Su is f = 0.3598 of Eq. 3-62 with the real 2.5 x 5 cm blade).
+# The peak Su within 10 % of 3.55 kPa (c_f = 3.8 kPa gives Wartman's 5.02 kPa from 0.5 cm down; the
+# two-particle blade at 1 cm gives less), softening after the peak (Su at the end below 80 % of the
+# peak), the plastic strain in a band at the blade (80 % of it within 3.5 cm of the axis: 2.9 cm
+# measured; the container is at 5 cm, and strain spread evenly over it would put 80 % within
+# 4.47 cm; with betaMax 1 the walls' noise yielded the clay at the container, 3.5 cm), and
+# wallLoads.dat's own Su equal to the drawn-blade Su validate.py reports.
 set -u
 . "$(dirname "$0")/caseTools.bash"
 tutorialCase vaneShear
 sed -i 's/^rotation .*/rotation     0.5;/' constant/loading
-runCase
+setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
+/usr/bin/python3 validation/validate.py --set-blade || exit 1
+grep -q 'vane *{ diameter 0.04; height 0.05; }' system/controlDict || { echo "--set-blade did not write d = 4 cm"; exit 1; }
+sphGeoFoam > log.sphGeoFoam 2>&1 || { tail -20 log.sphGeoFoam; exit 1; }
 /usr/bin/python3 validation/validate.py --run coarse --omega 0.4 || exit 1
 read -r name omega peak at end rband wall drawn < validation/result.txt
 /usr/bin/python3 - "$peak" "$end" "$rband" "$drawn" <<'END'
 import sys
+import numpy as np
 peak, end, rband, drawn = (float(v) for v in sys.argv[1:])
-ok = abs(peak / 6.4e3 - 1) < 0.10 and end < 0.8 * peak and rband < 0.035 and abs(drawn / 0.3598 - 1) < 0.005
-print('peak Su %.2f kPa (6.4 +- 10 %%), end %.2f kPa (< 80 %% of the peak), band r80 %.2f cm (< 3.5), drawn-blade'
-      ' factor %.4f (0.3598): %s' % (peak / 1e3, end / 1e3, 100 * rband, drawn, 'ok' if ok else 'FAIL'))
+own = np.loadtxt('postProcessing/vane/0/wallLoads.dat')[:, 10].max()   # wallLoads' Su, the drawn blade
+ok = (abs(peak / 3.55e3 - 1) < 0.10 and end < 0.8 * peak and rband < 0.035 and abs(drawn / 0.3598 - 1) < 0.005
+      and abs(own / peak - 1) < 1e-3)
+print('peak Su %.2f kPa (3.55 +- 10 %%; wallLoads.dat %.2f kPa), end %.2f kPa (< 80 %% of the peak), band r80 %.2f cm'
+      ' (< 3.5), drawn-blade factor %.4f (0.3598): %s'
+      % (peak / 1e3, own / 1e3, end / 1e3, 100 * rband, drawn, 'ok' if ok else 'FAIL'))
 sys.exit(0 if ok else 1)
 END

@@ -7,6 +7,11 @@ Reference (cases.md B.6; the study's 3.5.1, Figs. 3-6, 3-8, 3-11; Wartman 1999, 
   peak Su rising with the rate over about 3.8 ... 5.2 kPa for 0.1 ... 1 rad/s (Fig. 3-8);
   the yielded zone a thin band at the blade circumference (Fig. 3-6b);
   1, 0.5 and 0.2 cm spacings give nearly the same curve (Fig. 3-11).
+Su is computed for the blade as its particles draw it (README, "Where the blade's edge sits"): after
+setParticles, --set-blade measures the drawn blade and writes its diameter and height into the
+wallLoads entry of system/controlDict, so that postProcessing/vane/0/wallLoads.dat carries that Su;
+the study's formula with the real 2.5 x 5 cm blade is printed beside it.
+  ./validate.py --set-blade               the drawn blade into system/controlDict (after setParticles)
   ./validate.py --run NAME --omega W      one run: validation/result.txt, validation/curve.txt
   ./validate.py --summary FILE --label L  table and validation/<L>.png
 """
@@ -50,20 +55,54 @@ def blade_as_drawn():
     s = (z[-1] - z[0]) / (len(z) - 1) if len(z) > 1 else 0.0
     tip = np.maximum(np.abs(x[b, 0]), np.abs(x[b, 1])).max()
     d, h = 2 * (tip + s / 2), z[-1] - z[0] + s
-    f = (D_BLADE ** 2 * (H_BLADE / 2 + D_BLADE / 6)) / (d * d * (h / 2 + d / 6))
+    f = vane_factor(D_BLADE, H_BLADE) / vane_factor(d, h)
     print('  the blade as drawn: %d particles, diameter %.3f cm, height %.2f cm (real %.2f x %.2f cm): Su with the'
           ' drawn blade is %.3f of Su with the real one' % (b.sum(), 100 * d, 100 * h, 100 * D_BLADE, 100 * H_BLADE, f))
     return d, h, f
 
 
+def vane_factor(d, h):
+    """Eq. 3-62: Su = T / (pi d^2 (h/2 + d/6)); returns the denominator."""
+    return np.pi * d * d * (h / 2 + d / 6)
+
+
+VANE_ENTRY = r'vane(\s*)\{\s*diameter\s+([-+0-9.eE]+)\s*;\s*height\s+([-+0-9.eE]+)\s*;\s*\}'
+
+
+def vane_entry(path='system/controlDict'):
+    """(diameter, height) of the wallLoads vane entry that wrote wallLoads.dat."""
+    import re
+    m = re.search(VANE_ENTRY, open(path).read())
+    if not m:
+        sys.exit('%s: no "vane { diameter D; height H; }" entry in the wallLoads function' % path)
+    return float(m.group(2)), float(m.group(3))
+
+
+def set_blade(path='system/controlDict'):
+    """Writes the drawn blade's diameter and height into the wallLoads vane entry."""
+    import re
+    drawn = blade_as_drawn()
+    if drawn is None:
+        sys.exit('--set-blade: no blade among the walls of 0/ (run setParticles first)')
+    vane_entry(path)
+    text = re.sub(VANE_ENTRY, lambda m: 'vane%s{ diameter %.6g; height %.6g; }' % (m.group(1), drawn[0], drawn[1]),
+                  open(path).read(), count=1)
+    tmp = path + '.tmp'
+    with open(tmp, 'w') as fo:
+        fo.write(text)
+    os.replace(tmp, path)
+    print('  wallLoads in %s: vane { diameter %.6g; height %.6g; } (the blade as drawn)' % (path, drawn[0], drawn[1]))
+    return True
+
+
 def one(name, omega):
     d = sgfcase.read_dat('postProcessing/vane/0/wallLoads.dat')
-    t, su = d[:, 0], d[:, 10]
+    t, su_file = d[:, 0], d[:, 10]
+    torque_per_su = vane_factor(*vane_entry())       # the blade wallLoads used: T = su_file * this
     tr = ramp_time()
     # blade rotation: omega reached linearly over rampTime, then held
     theta = omega * (np.where(t < tr, t * t / (2 * tr), t - tr / 2) if tr > 0 else t)
     periph = theta * D_BLADE / 2                        # peripheral displacement of the blade edge
-    k = int(np.argmax(su))
     times = sgfcase.times('.')
     c = sgfcase.read_cloud('.', times[-1][1])
     x0 = c['positions'] - c['displacement']
@@ -78,15 +117,19 @@ def one(name, omega):
     print('vaneShear %s: %d particles, %.2f rad/s' % (name, len(x0), omega))
     drawn = blade_as_drawn()
     f = drawn[2] if drawn else float('nan')
-    print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa); with the drawn'
-          ' blade %.2f kPa' % (su[k] / 1e3, 100 * periph[k], f * su[k] / 1e3))
-    print('  Su at the end (%.1f cm) %.2f kPa (with the drawn blade %.2f kPa); 80 %% of the plastic strain within'
-          ' r = %.2f cm (blade radius %.2f cm)' % (100 * periph[-1], su[-1] / 1e3, f * su[-1] / 1e3, 100 * r_out,
+    su_real = su_file * torque_per_su / vane_factor(D_BLADE, H_BLADE)   # Eq. 3-62 with the real 2.5 x 5 cm
+    su = su_real * f                                                     # ... with the blade as drawn
+    k = int(np.argmax(su_real))
+    print('  peak Su %.2f kPa at %.2f cm peripheral displacement (Wartman at 0.4 rad/s: 5.02 kPa); with the real'
+          ' 2.5 cm blade in Eq. 3-62 %.2f kPa' % (su[k] / 1e3, 100 * periph[k], su_real[k] / 1e3))
+    print('  Su at the end (%.1f cm) %.2f kPa (real blade %.2f kPa); 80 %% of the plastic strain within'
+          ' r = %.2f cm (blade radius %.2f cm)' % (100 * periph[-1], su[-1] / 1e3, su_real[-1] / 1e3, 100 * r_out,
                                                   100 * D_BLADE / 2))
     print('  wall time %.0f s' % wall)
     with open('validation/result.txt', 'w') as fo:
         fo.write('%s %g %.2f %.5f %.2f %.5f %.1f %.4f\n' % (name, omega, su[k], periph[k], su[-1], r_out, wall, f))
-    np.savetxt('validation/curve.txt', np.c_[periph, su], header='peripheral_displacement[m] Su[Pa]')
+    np.savetxt('validation/curve.txt', np.c_[periph, su, su_real],
+               header='peripheral_displacement[m] Su_drawnBlade[Pa] Su_realBlade[Pa]')
     return True
 
 
@@ -107,21 +150,24 @@ def summary(path, label):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     rows = [l.split() for l in open(path) if l.strip()]
-    print('| run | rate | peak Su | at | Su at the end | with the drawn blade: peak / end | 80 % of epsilonP within r | wall time |')
+    # the drawings of the blade compare torques: one scale for all, Eq. 3-62 with the real blade
+    real = label in ('blades', 'edges')
+    print('| run | rate | peak Su | at | Su at the end | real 2.5 cm blade in Eq. 3-62: peak / end'
+          ' | 80 % of epsilonP within r | wall time |')
     print('|---|---|---|---|---|---|---|---|')
     fig, axs = plt.subplots(1, 2 if label == 'rates' else 1, figsize=(10 if label == 'rates' else 6, 4))
     ax = axs[0] if label == 'rates' else axs
     for row in rows:
-        name, om, pk, pkd, end, rout, wall = row[:7]
-        f = float(row[7]) if len(row) > 7 else float('nan')  # (older results have no drawn-blade factor)
+        name, om, pk, pkd, end, rout, wall, f = row[:8]
+        f = float(f)
         print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f / %.2f kPa | %.2f cm | %.0f s |'
-              % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, f * float(pk) / 1e3,
-                 f * float(end) / 1e3, 100 * float(rout), float(wall)))
+              % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, float(pk) / f / 1e3,
+                 float(end) / f / 1e3, 100 * float(rout), float(wall)))
         cv = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
-        ax.plot(100 * cv[:, 0], cv[:, 1] / 1e3, label=short_name(name) if label in ('blades', 'edges') else name)
+        ax.plot(100 * cv[:, 0], cv[:, 2 if real else 1] / 1e3, label=short_name(name) if real else name)
     ax.axhline(SU_PEAK_04 / 1e3, color='k', ls='--', lw=0.8, label='Wartman peak at 0.4 rad/s')
     ax.set_xlabel('peripheral displacement [cm]')
-    ax.set_ylabel('Su [kPa]')
+    ax.set_ylabel('Su [kPa], ' + ('Eq. 3-62 with the real 2.5 cm blade' if real else 'the blade as drawn'))
     ax.legend(fontsize=7)
     if label == 'rates':
         om = np.array([float(r[1]) for r in rows])
@@ -145,7 +191,10 @@ if __name__ == '__main__':
     ap.add_argument('--omega', type=float, default=0.4)
     ap.add_argument('--summary')
     ap.add_argument('--label', default='spacing')
+    ap.add_argument('--set-blade', action='store_true')
     a = ap.parse_args()
+    if a.set_blade:
+        sys.exit(0 if set_blade() else 1)
     if a.summary:
         summary(a.summary, a.label)
     else:

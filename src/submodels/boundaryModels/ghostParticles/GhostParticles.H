@@ -14,6 +14,14 @@ Description
     traction. (Copying sigma_A unmirrored at a free-slip wall feeds shear back
     into the wall particles and grows without bound: measured, see the
     granularColumn2D README.)
+    Stability (measured, tests/regression/ghostWallStability.sh): a ghost that
+    carries sigma_A doubles A's stress in the pair force, so the momentum
+    equation's wall term is 2 sigma_A . G_A / rho (G_A the sum of the ghosts'
+    kernel gradients). With beta = 1 (vB = vWall) the velocity gradient's wall
+    term is only -vA (x) G_A, not the adjoint of that force, and an elastic
+    solid at rest gains energy from round-off: 4.9 kPa after 0.9 s in a 10 cm
+    clay block, whatever the time step. beta = 2 makes the two terms adjoint;
+    betaMax 1.5 keeps the block at rest (0.04 Pa).
 
 Usage
     floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
@@ -26,7 +34,9 @@ Usage
 
     | keyword  | meaning                          | default |
     | slip     | noSlip or freeSlip               | noSlip  |
-    | betaMax  | cap of beta (Zhu et al.)         | 1.5     |
+    | betaMax  | cap of beta (Zhu et al.); keep it >= 1.5 for solids: with 1 the
+    |          | ghosts take the wall's velocity and an elastic solid at rest grows
+    |          | noise from round-off (below)     | 1.5     |
     | removeAt | time at which the wall vanishes  | never   |
     | rotation | { origin (x y z); axis (ax ay az); omega w; rampTime tr; } rigid rotation
     |          | at w rad/s about the axis through origin (a vane blade), reached linearly

@@ -1,0 +1,87 @@
+#!/bin/bash
+# Stability of ghost-particle walls with an elastic solid at rest (3-D). An elastic block fills a
+# box of noSlip ghost walls; the base creeps sideways at 1e-9 m/s, the smallest disturbance there
+# is. A stable discretisation leaves the block at rest: after 1.2 s its stresses are below 1 Pa
+# (the base has moved 1.2 nm). With betaMax 1 the ghosts take the wall's velocity while they carry
+# the soil particle's stress; the wall term of the momentum equation is then not the adjoint of
+# the wall term of the velocity gradient, and the block's energy grows from nothing (measured
+# here: max |sigma| 260 Pa at 0.6 s and 38 kPa at 1.2 s; the growth does not depend on the time
+# step, and the vane tutorial's clay reached its yield stress throughout). Ghosts that extrapolate
+# the soil's velocity (Zhu's beta, betaMax 1.5, the default) restore the balance: 0.04 Pa at 1.2 s,
+# the stress of the base's 1.2 nm creep. The test asks for betaMax 1.5 to stay below 1 Pa, and
+# for betaMax 1 to show the growth (above 100 Pa), so that the test sees what it guards against.
+set -u
+. "$(dirname "$0")/caseTools.bash"
+header() { printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"; }
+blockRun() {  # blockRun BETAMAX CASE
+    local c=$2
+    mkdir -p "$c/system" "$c/constant"
+    { header controlDict; cat <<'END'
+application     sphGeoFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         1.2;
+deltaT          1e-5;
+adjustTimeStep  yes;
+maxCo           0.3;
+maxDeltaT       1e-3;
+writeControl    adjustableRunTime;
+writeInterval   0.6;
+writeFormat     binary;
+writePrecision  8;
+END
+    } > "$c/system/controlDict"
+    { header setParticlesDict; cat <<'END'
+convertToMeters 1;
+dimension       3;
+dx              0.01;
+particleSpacing $dx;
+vertices ( (-0.08 -0.08 -0.03) (0.08 -0.08 -0.03) (0.08 0.08 -0.03) (-0.08 0.08 -0.03)
+           (-0.08 -0.08 0.11)  (0.08 -0.08 0.11)  (0.08 0.08 0.11)  (-0.08 0.08 0.11) );
+blocks ( hex (0 1 2 3 4 5 6 7) block (16 16 14) );
+materials { block clay; }
+density   { clay 1390; }
+regions
+(
+    box { min (-0.05 -0.05 -1); max (0.05 0.05 1); invert yes; action wall container; }
+    box { min (-1 -1 -1); max (1 1 0); action wall base; }
+);
+END
+    } > "$c/system/setParticlesDict"
+    { header cloudProperties; cat <<END
+kernel               { type cubicSpline; }
+smoothingLengthRatio 1.2;
+integrator           { type leapFrog; }
+artificialViscosity  { type monaghan; alpha 1.0; beta 0; }
+gravity              (0 0 0);
+materials { clay { type linearElastic; rho 1390; G 0.43e6; nu 0.45; } }
+boundaries
+{
+    container { type ghostParticles; slip noSlip; betaMax $1; }
+    base      { type ghostParticles; slip noSlip; betaMax $1; velocity (1e-9 0 0); }
+}
+END
+    } > "$c/constant/cloudProperties"
+    (cd "$c" && setParticles > log.setParticles 2>&1) || { tail "$c/log.setParticles"; return 1; }
+    (cd "$c" && sphGeoFoam > log.sphGeoFoam 2>&1) || { tail "$c/log.sphGeoFoam"; return 1; }
+}
+root=$(mktemp -d /tmp/sgf-test.XXXXXX)
+trap 'rm -rf "$root"' EXIT
+blockRun 1.5 "$root/beta1.5" || exit 1
+blockRun 1 "$root/beta1" || exit 1
+/usr/bin/python3 - "$root/beta1.5" "$root/beta1" <<'PY' || exit 1
+import os, sys
+import numpy as np
+sys.path.insert(0, os.path.join(os.environ['SGF_SOURCE_DIR'], 'etc', 'python'))
+import sgfcase
+peak = []
+for case in sys.argv[1:]:
+    s = {t: np.abs(sgfcase.read_cloud(case, t)['sigma']).max() for t in ('0.6', '1.2')}
+    peak.append(max(s.values()))
+    print('%s: max |sigma| %.3g Pa at 0.6 s, %.3g Pa at 1.2 s' % (os.path.basename(case), s['0.6'], s['1.2']))
+ok = peak[0] < 1.0 and peak[1] > 100.0
+print('betaMax 1.5 at rest (< 1 Pa), betaMax 1 grows (> 100 Pa): %s' % ('ok' if ok else 'FAIL'))
+sys.exit(0 if ok else 1)
+PY
+echo "ghost wall stability checks passed"
