@@ -129,6 +129,13 @@ public:
     const Vec3& gravity() const { return gravity_; }
     /// The surface loads, a line each (for the banner).
     std::vector<std::string> surfaceLoadNotes() const { return surfaceLoads_.describe(); }
+    /// The walls' warnings about risky settings (BoundaryModel::notes), for the banner.
+    std::vector<std::string> wallNotes() const {
+        std::vector<std::string> all;
+        for (const auto& w : walls_)
+            for (auto& line : w->notes()) all.push_back(std::move(line));
+        return all;
+    }
     /// One-line description of the compiled loop variant (for the banner).
     std::string loopVariant() const;
 

@@ -70,6 +70,8 @@ root=$(mktemp -d /tmp/sgf-test.XXXXXX)
 trap 'rm -rf "$root"' EXIT
 blockRun 1.5 "$root/beta1.5" || exit 1
 blockRun 1 "$root/beta1" || exit 1
+grep -q "wall 'base': noSlip ghosts with betaMax 1 (< 1.5)" "$root/beta1/log.sphGeoFoam" || { echo "no warning for betaMax 1"; exit 1; }
+grep -q "Warning" "$root/beta1.5/log.sphGeoFoam" && { echo "a warning for betaMax 1.5"; exit 1; }
 /usr/bin/python3 - "$root/beta1.5" "$root/beta1" <<'PY' || exit 1
 import os, sys
 import numpy as np

@@ -100,6 +100,7 @@ int run(int argc, char** argv) {
     const bool fo = !args.found("noFunctionObjects");
     FunctionObjectList functions(fo ? runTime.controlDict().findDict("functions") : nullptr, ctx);
     for (const auto& line : cloud.surfaceLoadNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
+    for (const auto& line : cloud.wallNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     if (functions.size()) {
         std::cout << "Function objects:";
         for (const auto& n : functions.names()) std::cout << ' ' << n;

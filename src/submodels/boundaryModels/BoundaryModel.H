@@ -27,6 +27,7 @@ Usage
 
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace sgf {
@@ -48,6 +49,8 @@ public:
     double removeAt() const { return removeAt_; }
     /// For boundaries without particles: how they make images (applied in this order).
     virtual std::vector<ImageTransform> imageTransforms() const { return {}; }
+    /// Lines for the solver's banner (warnings about a risky setting); none by default.
+    virtual std::vector<std::string> notes() const { return {}; }
 
 protected:
     /// The `normal` entry made unit length (an error naming it when it is zero).

@@ -63,3 +63,19 @@ TEST(GhostParticles, ZhuVelocityAndMirroredStress) {
     EXPECT_DOUBLE_EQ(m.xx, -10); EXPECT_DOUBLE_EQ(m.yy, -20); EXPECT_DOUBLE_EQ(m.zz, -15);
     EXPECT_DOUBLE_EQ(m.xy, -3); EXPECT_DOUBLE_EQ(m.yz, -2); EXPECT_DOUBLE_EQ(m.xz, 1);
 }
+
+TEST(GhostParticles, WarnsOfNoSlipGhostsBelowBetaMaxOneAndAHalf) {
+    // betaMax 1 makes an elastic solid at rest unstable (tests/regression/ghostWallStability.sh)
+    const auto d = Dictionary::fromString(R"(
+        low   { type ghostParticles; slip noSlip; betaMax 1; }
+        dflt  { type ghostParticles; slip noSlip; }
+        free  { type ghostParticles; slip freeSlip; betaMax 1; }
+    )");
+    const GhostParticles low(d.subDict("low"), "low", 0.01), dflt(d.subDict("dflt"), "dflt", 0.01),
+        free(d.subDict("free"), "free", 0.01);
+    ASSERT_EQ(low.notes().size(), 1u);
+    EXPECT_NE(low.notes()[0].find("wall 'low'"), std::string::npos);
+    EXPECT_NE(low.notes()[0].find("betaMax 1 (< 1.5)"), std::string::npos);
+    EXPECT_TRUE(dflt.notes().empty());
+    EXPECT_TRUE(free.notes().empty());
+}

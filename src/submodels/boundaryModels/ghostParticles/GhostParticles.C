@@ -1,5 +1,6 @@
 #include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
 
+#include <sstream>
 #include <string>
 
 namespace sgf {
@@ -28,6 +29,14 @@ GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, dou
     noSlip_ = d.getWordOrDefault("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip";
     betaMax_ = d.getOrDefault<double>("betaMax", 1.5);
     if (betaMax_ < 1.0) d.error("betaMax", "betaMax must be >= 1");
+}
+
+std::vector<std::string> GhostParticles::notes() const {
+    if (!noSlip_ || betaMax_ >= 1.5) return {};
+    std::ostringstream b;
+    b << betaMax_;
+    return {"Warning: wall '" + name() + "': noSlip ghosts with betaMax " + b.str() + " (< 1.5) let an elastic solid at rest grow noise from round-off; use betaMax 1.5 (the default) or more"
+            " (GhostParticles.H, tests/regression/ghostWallStability.sh)"};
 }
 
 void GhostParticles::readTable(const Dictionary& d, const TokenList& t) {

@@ -36,7 +36,7 @@ Usage
     | slip     | noSlip or freeSlip               | noSlip  |
     | betaMax  | cap of beta (Zhu et al.); keep it >= 1.5 for solids: with 1 the
     |          | ghosts take the wall's velocity and an elastic solid at rest grows
-    |          | noise from round-off (below)     | 1.5     |
+    |          | noise from round-off (below; the solver warns) | 1.5 |
     | removeAt | time at which the wall vanishes  | never   |
     | rotation | { origin (x y z); axis (ax ay az); omega w; rampTime tr; } rigid rotation
     |          | at w rad/s about the axis through origin (a vane blade), reached linearly
@@ -60,6 +60,8 @@ public:
     BoundaryKind kind() const override { return BoundaryKind::ghost; }
     bool noSlip() const { return noSlip_; }
     double betaMax() const { return betaMax_; }
+    /// A warning for noSlip ghosts with betaMax below 1.5 (Description: Stability).
+    std::vector<std::string> notes() const override;
     /// Translation velocity of the wall at the start (zero for a fixed wall).
     const Vec3& velocity() const { return velocity_; }
     /// Translation velocity at time t (the table's, linear between its points).
