@@ -15,6 +15,9 @@ scratchCase() {  # scratchCase TUTORIAL -> prints a fresh copy's path
     (cd "$d" && rm -rf [0-9]* postProcessing log.* constant/polyMesh runs cases)
     echo "$d"
 }
+foamHeader() {  # foamHeader OBJECT: the FoamFile header of a dictionary written by a test
+    printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"
+}
 setEntry() {  # setEntry FILE KEY VALUE  (top-level "key value;" line)
     sed -i "s|^$2 .*|$2 $3;|" "$1"
     grep -q "^$2 $3;" "$1" || { echo "setEntry: no '$2' in $1"; exit 1; }

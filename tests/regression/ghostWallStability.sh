@@ -12,11 +12,10 @@
 # for betaMax 1 to show the growth (above 100 Pa), so that the test sees what it guards against.
 set -u
 . "$(dirname "$0")/caseTools.bash"
-header() { printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"; }
 blockRun() {  # blockRun BETAMAX CASE
     local c=$2
     mkdir -p "$c/system" "$c/constant"
-    { header controlDict; cat <<'END'
+    { foamHeader controlDict; cat <<'END'
 application     sphGeoFoam;
 startFrom       latestTime;
 startTime       0;
@@ -32,7 +31,7 @@ writeFormat     binary;
 writePrecision  8;
 END
     } > "$c/system/controlDict"
-    { header setParticlesDict; cat <<'END'
+    { foamHeader setParticlesDict; cat <<'END'
 convertToMeters 1;
 dimension       3;
 dx              0.01;
@@ -49,7 +48,7 @@ regions
 );
 END
     } > "$c/system/setParticlesDict"
-    { header cloudProperties; cat <<END
+    { foamHeader cloudProperties; cat <<END
 kernel               { type cubicSpline; }
 smoothingLengthRatio 1.2;
 integrator           { type leapFrog; }

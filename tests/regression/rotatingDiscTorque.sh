@@ -14,12 +14,11 @@
 # at 2.5 mm, the second at most 0.6 times the first (the error shrinks with the spacing).
 set -u
 . "$(dirname "$0")/caseTools.bash"
-header() { printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"; }
 discRun() {  # discRun DX CASE: prepare and run the disc at spacing DX [m] in CASE
     local c=$2
     mkdir -p "$c/system" "$c/constant"
     echo "dx $1;" > "$c/system/resolution"
-    { header controlDict; cat <<'END'
+    { foamHeader controlDict; cat <<'END'
 application     sphGeoFoam;
 startFrom       latestTime;
 startTime       0;
@@ -39,7 +38,7 @@ functions
 }
 END
     } > "$c/system/controlDict"
-    { header setParticlesDict; cat <<'END'
+    { foamHeader setParticlesDict; cat <<'END'
 convertToMeters 1;
 dimension       2;
 #include        "resolution"
@@ -59,7 +58,7 @@ regions
 );
 END
     } > "$c/system/setParticlesDict"
-    { header cloudProperties; cat <<'END'
+    { foamHeader cloudProperties; cat <<'END'
 kernel               { type cubicSpline; }
 smoothingLengthRatio 1.2;
 integrator           { type leapFrog; }

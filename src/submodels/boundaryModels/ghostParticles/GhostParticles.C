@@ -35,8 +35,9 @@ std::vector<std::string> GhostParticles::notes() const {
     if (!noSlip_ || betaMax_ >= 1.5) return {};
     std::ostringstream b;
     b << betaMax_;
-    return {"Warning: wall '" + name() + "': noSlip ghosts with betaMax " + b.str() + " (< 1.5) let an elastic solid at rest grow noise from round-off; use betaMax 1.5 (the default) or more"
-            " (GhostParticles.H, tests/regression/ghostWallStability.sh)"};
+    return {"Warning: wall '" + name() + "': noSlip ghosts with betaMax " + b.str() +
+            " (< 1.5) let an elastic solid at rest grow noise from round-off; use betaMax 1.5 (the default)"
+            " or more (GhostParticles.H, tests/regression/ghostWallStability.sh)"};
 }
 
 void GhostParticles::readTable(const Dictionary& d, const TokenList& t) {

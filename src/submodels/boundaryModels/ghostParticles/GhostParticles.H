@@ -19,7 +19,7 @@ Description
     equation's wall term is 2 sigma_A . G_A / rho (G_A the sum of the ghosts'
     kernel gradients). With beta = 1 (vB = vWall) the velocity gradient's wall
     term is only -vA (x) G_A, not the adjoint of that force, and an elastic
-    solid at rest gains energy from round-off: 4.9 kPa after 0.9 s in a 10 cm
+    solid at rest gains energy from round-off: 38 kPa after 1.2 s in a 10 cm
     clay block, whatever the time step. beta = 2 makes the two terms adjoint;
     betaMax 1.5 keeps the block at rest (0.04 Pa).
 
