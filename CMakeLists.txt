@@ -29,6 +29,9 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 # --- the library: everything under src/ (models register themselves, so it is SHARED) ---
 file(GLOB_RECURSE SGF_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.C")
 add_library(sphGeoFoamLib SHARED ${SGF_SOURCES})
+# run control in plain IEEE arithmetic (no fused multiply-add): write and end times are the
+# same numbers whichever way they are reached (Time.H)
+set_source_files_properties("${CMAKE_SOURCE_DIR}/src/core/time/Time.C" PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(sphGeoFoamLib PUBLIC "${CMAKE_SOURCE_DIR}/src" ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sphGeoFoamLib PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 install(TARGETS sphGeoFoamLib LIBRARY DESTINATION "${SGF_PLATFORM}/lib")

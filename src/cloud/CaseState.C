@@ -113,8 +113,7 @@ StateWriter::StateWriter(const Time& runTime, const SphCloud& cloud) : cloud_(cl
 
 StateWriter::~StateWriter() = default;
 
-fs::path StateWriter::write(const Time& runTime) {
-    const std::string name = runTime.timeName();
+fs::path StateWriter::write(const Time& runTime, const std::string& name) {
     const CloudData soil = cloud_.soilData();
     const CloudData walls = cloud_.wallsData();
     std::vector<const CloudData*> clouds{&soil};
@@ -145,7 +144,7 @@ fs::path StateWriter::write(const Time& runTime) {
     writeFile(tx.dir() / "uniform" / "lagrangian" / soil.name / "cloudProperties",
               cloudGeometryText(cloud_.geometry()));
     std::ostringstream t;
-    t << foamFileHeader("dictionary", "\"" + name + "/uniform\"", "time") << "value           "
+    t << foamFileHeader("dictionary", name + "/uniform", "time") << "value           "
       << num(runTime.value()) << ";\nname            \"" << name << "\";\nindex           "
       << runTime.timeIndex() << ";\ndeltaT          " << num(runTime.deltaT())
       << ";\nintegratorMemory " << num(cloud_.integratorMemory()) << ";\n";

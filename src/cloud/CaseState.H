@@ -47,8 +47,8 @@ class StateWriter {
 public:
     StateWriter(const Time& runTime, const SphCloud& cloud);
     ~StateWriter();
-    /// Write the current state as time folder runTime.timeName(); returns the folder.
-    std::filesystem::path write(const Time& runTime);
+    /// Write the current state as time folder `name` (Time::writeName); returns the folder.
+    std::filesystem::path write(const Time& runTime, const std::string& name);
 
 private:
     const SphCloud& cloud_;

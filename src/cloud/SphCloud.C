@@ -10,11 +10,13 @@
 #include <omp.h>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sgf {
 
 namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// r rotated by |w| dt about the direction of w (Rodrigues).
 Vec3 rotate(const Vec3& r, const Vec3& w, double dt) {
     const double wm = mag(w);
@@ -70,7 +72,10 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
         const double Wdx = kernel_->W(geom_.spacing), n = as->exponent();
         artificialStressF_ = kernel_->tabulate([&](double r) { return std::pow(kernel_->W(r) / Wdx, n); });
     }
-    gravity_ = props.getOrDefault<Vec3>("gravity", Vec3{});
+    if (!props.found("gravity")) // required: a deleted one would mean no gravity without a word
+        props.error("", "keyword 'gravity' is missing: give the gravity vector [m/s^2], e.g. gravity (0 -9.81 0); "
+                        "or gravity (0 0 0); for none");
+    gravity_ = props.get<Vec3>("gravity");
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) asMeanField_ = as->removeMeanField();
     {
         // no | yes (the velocity gradient) | full (also the momentum equation); yes/no as a bool
@@ -772,6 +777,9 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     for (const StepChecks& c : threadChecks) {
         checks_.cMax = std::max(checks_.cMax, c.cMax);
         checks_.aMax = std::max(checks_.aMax, c.aMax);
+        checks_.vMax = std::max(checks_.vMax, c.vMax);
+        checks_.kinetic += c.kinetic;
+        checks_.finite = checks_.finite && c.finite;
         checks_.moved = checks_.moved || c.moved;
     }
     const double total = now() - t0;
@@ -851,40 +859,56 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     const double lim2 = nl_.rebuildDistance2();
     const long nb = std::min(e, static_cast<long>(xBuild.size()));
     bool moved = nb < e;
-    double cMax = 0, a2Max = 0;
+    double cMax = 0, a2Max = 0, mv2 = 0;
     std::vector<double> v2Max(soundSpeed_.size(), -1.0);
     long hits = 0;
+    bool bad = false; // a NaN fails every comparison: !(x < inf) catches it with inf itself
     for (long i = b; i < e; ++i) {
         kickOne(i, dtKick);
         hits += driftOne(i, dtDrift, guard);
         if (i < nb) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
-        if (corrected) {
-            cMax = std::max(cMax, signalSpeed(i, true));
-        } else {
-            const double v2 = mag2(f_.v[i]);
-            double& m = v2Max[f_.material[i]];
-            if (v2 > m) m = v2;
-        }
-        a2Max = std::max(a2Max, mag2(f_.dvdt[i]));
+        const double v2 = mag2(f_.v[i]), a2 = mag2(f_.dvdt[i]);
+        if (corrected) cMax = std::max(cMax, signalSpeed(i, true));
+        double& m = v2Max[f_.material[i]];
+        if (v2 > m) m = v2;
+        a2Max = std::max(a2Max, a2);
+        mv2 += f_.m[i] * v2;
+        bad |= !(v2 + a2 < kInfinity) | !(f_.rho[i] > 0);
     }
-    for (std::size_t m = 0; m < v2Max.size(); ++m)
-        if (v2Max[m] >= 0) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
+    double v2All = 0;
+    for (std::size_t m = 0; m < v2Max.size(); ++m) {
+        if (v2Max[m] >= 0 && !corrected) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
+        v2All = std::max(v2All, v2Max[m]);
+    }
     s.cMax = cMax; s.aMax = std::sqrt(a2Max); s.moved = moved;
+    s.vMax = std::sqrt(v2All); s.kinetic = 0.5 * mv2; s.finite = !bad;
     return hits;
 }
 
-double SphCloud::stableDeltaT(double courant, std::string& limiter) const {
+double SphCloud::stableDeltaT(double courant, std::string& limiter, Health* health) const {
     double cMax = checks_.cMax, aMax = checks_.aMax; // gathered by the last kickStressDrift
+    double vMax = checks_.vMax, kinetic = checks_.kinetic;
+    bool finite = checks_.finite;
     if (!checks_.boundsValid) {
         cMax = 0; aMax = 0;
+        double v2Max = 0, mv2 = 0;
+        bool bad = false;
         const long n = static_cast<long>(f_.nSoil);
         const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
-#pragma omp parallel for reduction(max : cMax, aMax) schedule(static)
+#pragma omp parallel for reduction(max : cMax, aMax, v2Max) reduction(+ : mv2) reduction(|| : bad) schedule(static)
         for (long i = 0; i < n; ++i) {
+            const double v2 = mag2(f_.v[i]), a2 = mag2(f_.dvdt[i]);
             cMax = std::max(cMax, signalSpeed(i, corrected));
-            aMax = std::max(aMax, mag(f_.dvdt[i]));
+            aMax = std::max(aMax, std::sqrt(a2));
+            v2Max = std::max(v2Max, v2);
+            mv2 += f_.m[i] * v2;
+            bad = bad || !(v2 + a2 < kInfinity) || !(f_.rho[i] > 0);
         }
+        vMax = std::sqrt(v2Max);
+        kinetic = 0.5 * mv2;
+        finite = !bad;
     }
+    if (health) *health = Health{vMax, kinetic, finite};
     const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;
     const double dtF = aMax > 0 ? forceCourant_ * std::sqrt(h_ / aMax) : 1e30;
     limiter = dtC <= dtF ? "Courant" : "force";

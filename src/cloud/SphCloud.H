@@ -73,9 +73,38 @@ public:
     void setWallTime(double t);
     /// One step of the selected integrator.
     void evolve(double dt);
+    /// What the stable-step evaluation saw of the soil on its way (the run's guards, sphGeoFoam).
+    struct Health {
+        double vMax = 0;     ///< largest speed [m/s]
+        double kinetic = 0;  ///< kinetic energy sum m |U|^2 / 2 [J] (per metre of depth in 2-D)
+        bool finite = true;  ///< every U and dU/dt finite and every rho positive
+    };
     /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); with `kernelGradientCorrection
-    /// full` c is scaled by sqrt(lambda_max(B^-1)) per particle. `limiter` says which.
-    double stableDeltaT(double courant, std::string& limiter) const;
+    /// full` c is scaled by sqrt(lambda_max(B^-1)) per particle. `limiter` says which; `health`
+    /// (optional) gets the speed and finiteness of the same pass.
+    double stableDeltaT(double courant, std::string& limiter, Health* health = nullptr) const;
+    /// The default speed bound of a diverged run [m/s]: 10 sqrt(U0^2 + 2 |g| H + Uw^2), with U0 the
+    /// fastest soil particle at the start, H the height of the start's soil and walls along
+    /// gravity (plus a spacing) and Uw the fastest wall particle so far: ten times the speed that the start's
+    /// kinetic energy, a fall from the top of the domain to its bottom and the walls' motion can give.
+    double speedBound();
+    /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + M |g| H) + 5 M Uw^2,
+    /// with K0 and E0 the start's kinetic and elastic energy and M the soil's mass: twice the
+    /// energy the start and a fall from the top of the domain to its bottom can release, plus ten times the
+    /// kinetic energy of the soil moving with the fastest wall.
+    double kineticEnergyBound();
+    /// The particle that trips a guard, as a sentence: the first with a non-finite or
+    /// non-positive field, else the fastest ("particle 12 (origId 40) at (x y z): |U| = ...").
+    std::string describeWorstParticle() const;
+    /// The particle that sets the stable step of `limiter` ("Courant": the largest c + |U|,
+    /// with its material's wave speed; "force": the largest |dU/dt|), as a sentence.
+    std::string describeStableLimit(const std::string& limiter) const;
+    /// The first soil or wall value that is not finite (or rho <= 0) in the state to write,
+    /// as a sentence, or "" when all are finite (a full pass: for write times only).
+    std::string findNonFinite() const;
+    /// Materials whose particles' density (as setParticles wrote it) differs from their
+    /// cloudProperties rho, a warning line each.
+    std::vector<std::string> densityNotes() const;
 
     // ---- IntegrableSystem ----
     void computeRates() override { computeRatesAhead(0.0); }
@@ -220,8 +249,9 @@ private:
     /// its own: the maxima of stableDeltaT and whether a particle moved past half the skin.
     /// Any other change of the state drops them (evolve, the rates, kick, drift, fields()).
     struct StepChecks {
-        bool boundsValid = false; ///< cMax, aMax are those of the state now
-        double cMax = 0, aMax = 0;
+        bool boundsValid = false; ///< cMax, aMax, vMax, finite are those of the state now
+        double cMax = 0, aMax = 0, vMax = 0, kinetic = 0;
+        bool finite = true;
         bool movedKnown = false;  ///< moved answers needsRebuild for the positions now
         bool moved = false;
     };
@@ -248,6 +278,12 @@ private:
     StressSnapshot saved0_;     ///< saveState() of two-stage integrators
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
+    double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
+    double energyScale_ = -1; ///< K0 + E0 + M |g| H of kineticEnergyBound (set at the first call)
+    double soilMass_ = 0;
+    void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
+    double fastestWall();      ///< wallSpeedMax_, brought up to date
+    double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
     bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
     int kernelCorrection_ = 0;          ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_;      ///< B^-1 per particle (kernelCorrection_ 2)

@@ -1,5 +1,8 @@
 #include "functionObjects/FunctionObject.H"
 
+#include <cerrno>
+#include <cstring>
+
 namespace sgf {
 
 FunctionObject::FunctionObject(const std::string& name, const Dictionary& d,
@@ -13,16 +16,33 @@ std::vector<std::string> FunctionObject::commonKeywords() {
 }
 
 void FunctionObject::operator()(double time, long index) {
-    if (index % interval_ == 0) execute(time);
+    if (index % interval_ != 0) return;
+    execute(time);
+    checkOutput();
+}
+
+void FunctionObject::checkStream(const std::ostream& o, const std::filesystem::path& file) {
+    if (o.good()) return;
+    const int e = errno;
+    throw RunError("function object output: cannot write " + file.string() +
+                   (e ? std::string(" (") + std::strerror(e) + ")" : std::string()) +
+                   "; stopping (the time folders written so far are complete)");
+}
+
+void FunctionObject::checkOutput() const {
+    if (out_.is_open()) checkStream(out_, outPath_);
 }
 
 std::ofstream& FunctionObject::open(const std::string& file, const std::vector<std::string>& header) {
     const auto dir = ctx_.caseDir / "postProcessing" / name_ / ctx_.startTimeName;
     std::filesystem::create_directories(dir);
-    out_.open(dir / (file + ".dat"));
-    if (!out_) throw RunError("cannot write " + (dir / (file + ".dat")).string());
+    outPath_ = dir / (file + ".dat");
+    out_.open(outPath_);
+    if (!out_) throw RunError("cannot write " + outPath_.string());
     for (const auto& h : header) out_ << "# " << h << '\n';
     out_.precision(8);
+    out_.flush();
+    checkStream(out_, outPath_);
     return out_;
 }
 

@@ -44,7 +44,7 @@ public:
     FunctionObject(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx);
     virtual ~FunctionObject() = default;
     const std::string& name() const { return name_; }
-    /// Called after every step; runs execute() every executeInterval steps.
+    /// Called after every step; runs execute() every executeInterval steps, then checkOutput().
     void operator()(double time, long index);
     virtual void execute(double time) = 0;
     /// Keywords every function object accepts.
@@ -53,6 +53,11 @@ public:
 protected:
     /// Open postProcessing/<name>/<startTime>/<file>.dat and write the header lines.
     std::ofstream& open(const std::string& file, const std::vector<std::string>& header);
+    /// Throw a RunError naming `file` when a write to `o` has failed.
+    static void checkStream(const std::ostream& o, const std::filesystem::path& file);
+    /// Check every file this function object writes (the default: the one of open()).
+    virtual void checkOutput() const;
+    std::filesystem::path outPath_;
     std::string name_;
     FunctionObjectContext ctx_;
     long interval_;

@@ -10,7 +10,9 @@ Description
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cctype>
 #include <cstring>
+#include <csignal>
 #include <fcntl.h>
 #include <system_error>
 #include <unistd.h>
@@ -181,6 +183,42 @@ void TimeFolderTransaction::commit() {
     replaceDirectoryAtomic(temp_, target_);
     committed_ = true;
     current_ = target_;
+}
+
+std::vector<std::string> removeStaleTemporaries(const fs::path& dir) {
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), last; !ec && it != last; it.increment(ec)) {
+        const std::string n = it->path().filename().string();
+        if (n.size() < 2 || n[0] != '.') continue;
+        std::size_t tag = n.rfind(".tmp-");
+        std::size_t digits = tag == std::string::npos ? std::string::npos : tag + 5;
+        if (tag == std::string::npos || tag == 0) {
+            tag = n.rfind(".old-");
+            digits = tag == std::string::npos || tag == 0 ? std::string::npos : tag + 5;
+        }
+        if (digits == std::string::npos || digits >= n.size()) continue;
+        std::size_t end = digits;
+        while (end < n.size() && std::isdigit(static_cast<unsigned char>(n[end]))) ++end;
+        if (end == digits) continue;
+        if (end < n.size()) { // ".tmp-<pid>-<n>" of writeFileAtomic
+            if (n[end] != '-') continue;
+            std::size_t k = end + 1;
+            while (k < n.size() && std::isdigit(static_cast<unsigned char>(n[k]))) ++k;
+            if (k != n.size() || k == end + 1) continue;
+        }
+        const long pid = std::stol(n.substr(digits, end - digits));
+        if (pid <= 0 || pid == static_cast<long>(::getpid())) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) continue; // its writer still runs
+        removed.push_back(n); // (removed after the walk: the folder is not changed under it)
+    }
+    std::vector<std::string> done;
+    for (const auto& n : removed) {
+        std::error_code rm;
+        fs::remove_all(dir / n, rm);
+        if (!rm) done.push_back(n);
+    }
+    return done;
 }
 
 std::string timeNameOfFolder(const fs::path& dir) {

@@ -17,6 +17,9 @@ Description
                          removes the temp folder, nothing else changes.
     replaceDirectoryAtomic
                          the same move for any folder (used for polyMesh).
+    removeStaleTemporaries
+                         what a killed writer left (its pid is gone), removed
+                         when the next run starts (sphGeoFoam, setParticles).
 
 Usage
     sgf::TimeFolderTransaction tx(caseDir, "0.5");
@@ -25,6 +28,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sgf {
 
@@ -66,6 +70,11 @@ private:
     std::filesystem::path temp_, target_, current_;
     bool committed_ = false;
 };
+
+/// Remove the temporaries that a killed process left in `dir` (not below it): the hidden
+/// ".<name>.tmp-<pid>", ".<name>.tmp-<pid>-<n>" and ".<name>.old-<pid>" of this file's
+/// writers whose process <pid> is gone. Returns the names removed.
+std::vector<std::string> removeStaleTemporaries(const std::filesystem::path& dir);
 
 /// The time name hidden in a TimeFolderTransaction temp folder name
 /// (".0.5.tmp-1234" -> "0.5"); any other name is returned unchanged.

@@ -42,11 +42,13 @@ Lattice lattice2D(int nx, int ny, double dx, double rho, Velocity u, const Vec3&
 }
 
 /// constant/cloudProperties of a linear-elastic solid for a lattice (material "solid": rho 1000,
-/// E 1e6, nu 0.3), cubic spline h = 1.2 dx, leap-frog, no viscosity, with `extra` appended.
+/// E 1e6, nu 0.3), cubic spline h = 1.2 dx, leap-frog, no viscosity, no gravity unless `extra`
+/// gives one, with `extra` appended.
 inline std::string elasticProps(const std::string& extra = "") {
-    return "kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
+    return std::string("kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
            "artificialViscosity { type none; }\n"
-           "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n" + extra;
+           "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n") + extra +
+           (extra.find("gravity") == std::string::npos ? "\ngravity (0 0 0);\n" : "");
 }
 
 /// The cloud of a lattice with elasticProps(extra); `source` names the text in error messages.

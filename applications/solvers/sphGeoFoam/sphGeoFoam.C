@@ -12,10 +12,12 @@ Usage
     sphGeoFoam [-case DIR] [-noFunctionObjects] [-list kernel|constitutive|...]
 \*---------------------------------------------------------------------------*/
 #include "cloud/CaseState.H"
+#include "cloud/RunGuards.H"
 #include "cloud/SphCloud.H"
 #include "core/args/ArgList.H"
 #include "core/time/Time.H"
 #include "functionObjects/FunctionObject.H"
+#include "io/AtomicFiles.H"
 #include "submodels/softeningLaws/SofteningLaw.H"
 
 #include <cstdio>
@@ -66,6 +68,9 @@ int run(int argc, char** argv) {
 
     Time runTime(args.caseDir());
     const fs::path caseDir = args.caseDir();
+    for (const fs::path& dir : {caseDir, caseDir / "constant", caseDir / "system"})
+        for (const auto& name : removeStaleTemporaries(dir))
+            std::cout << "Removed " << (dir / name).string() << ": left by a run that was killed\n";
     std::cout << "Create time: starting from " << runTime.startTimeName() << ", endTime "
               << runTime.endTime() << "\n";
     const Dictionary props = Dictionary::fromFile(caseDir / "constant" / "cloudProperties");
@@ -91,6 +96,8 @@ int run(int argc, char** argv) {
         runTime.setRestart(restart.value, restart.index, restart.deltaT);
         cloud.setIntegratorMemory(restart.integratorMemory);
     }
+    if (!restart.found) // the particles as setParticles made them
+        for (const auto& line : cloud.densityNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     const auto& f = cloud.fields();
     std::cout << "Cloud soil: " << f.nSoil << " particles, " << f.nWall << " wall particles, "
               << cloud.dim() << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h() << " m\n"
@@ -115,8 +122,13 @@ int run(int argc, char** argv) {
     double lastReport = -1e30;
     std::string limiter;
     if (f.nSoil > 0 && !cloud.ratesValid()) cloud.computeRates(); // for the first time step estimate
+    RunGuards guards(runTime, cloud);
+    double stable = guards.stableDeltaT(limiter);
+    if (!runTime.running())
+        std::cout << "Nothing to run: the start time " << runTime.startTimeName() << " is the end time\n";
     while (runTime.running()) {
-        for (const auto& w : cloud.removeWalls(runTime.value()))
+        const auto removed = cloud.removeWalls(runTime.value());
+        for (const auto& w : removed)
             std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;
         // controlDict edits (runTimeModifiable) act on this step: a new endTime clips it and
         // stopAt writeNow makes it a write time
@@ -128,7 +140,7 @@ int run(int argc, char** argv) {
             std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
                       << e.what() << std::endl;
         }
-        const double stable = cloud.stableDeltaT(runTime.maxCo(), limiter);
+        if (!removed.empty()) stable = guards.stableDeltaT(limiter);
         const double dt = runTime.chooseDeltaT(stable);
         if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
             std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " ("
@@ -137,9 +149,16 @@ int run(int argc, char** argv) {
         cloud.evolve(dt);
         runTime.increment();
         ++steps;
+        // the new state is checked before anything writes it: a diverged state never
+        // becomes a time folder (the last one written stays the latest time)
+        stable = guards.stableDeltaT(limiter);
         if (fo) functions.execute(runTime.value(), runTime.timeIndex());
         if (runTime.writeTime()) {
-            const auto dir = writer.write(runTime);
+            guards.checkBeforeWrite();
+            std::string note;
+            const std::string name = runTime.writeName(&note);
+            if (!note.empty()) std::cout << note << std::endl;
+            const auto dir = writer.write(runTime, name);
             std::cout << "    Writing " << dir.filename().string() << std::endl;
             for (const auto& old : runTime.recordWrite(dir.filename().string()))
                 fs::remove_all(caseDir / old);

@@ -67,6 +67,7 @@ Usage
 #include "SetParticlesSummary.H"
 
 #include "caseSetup/CaseSetup.H"
+#include "io/AtomicFiles.H"
 #include "core/args/ArgList.H"
 
 #include <filesystem>
@@ -87,6 +88,10 @@ int run(int argc, char** argv) {
     if (!args.parse(argc, argv)) return 0;
     args.printBanner();
     const fs::path caseDir = args.caseDir();
+    if (!args.found("dry-run"))
+        for (const fs::path& dir : {caseDir, caseDir / "constant", caseDir / "system"})
+            for (const auto& name : removeStaleTemporaries(dir))
+                std::cout << "Removed " << (dir / name).string() << ": left by a run that was killed\n";
     fs::path dictPath = caseDir / "system" / "setParticlesDict";
     if (args.found("dict")) {
         dictPath = args.get("dict");

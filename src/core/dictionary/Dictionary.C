@@ -316,9 +316,13 @@ const Dictionary::Entry* findMatching(const Dictionary& d, const std::string& ke
 }
 
 const Dictionary::Entry* findPattern(const Dictionary& d, const std::string& key) {
+    // std::regex recurses on the pattern's nesting and on the text's length: long ones
+    // (never a keyword pattern) could overflow the stack, so they match nothing
+    constexpr std::size_t kMaxRegex = 256;
+    if (key.size() > kMaxRegex) return nullptr;
     const auto& es = d.entries();
     for (auto it = es.rbegin(); it != es.rend(); ++it) {
-        if (!it->quotedKey) continue;
+        if (!it->quotedKey || it->key.size() > kMaxRegex) continue;
         try {
             if (std::regex_match(key, std::regex(it->key, std::regex::extended))) return &*it;
         } catch (const std::regex_error&) { // not a pattern after all

@@ -12,6 +12,13 @@ Description
         constant/cloudProperties:12: keyword 'phi' in 'soil/constitutive':
         expected a number, found 'abc'
 
+Limits
+    A reading refuses, with the file and line: dictionaries and lists nested more
+    than 1000 levels deep (kMaxNesting, also #eval's parentheses and signs),
+    #include more than 30 files deep, $ expansions that copy more than 1e7
+    tokens, control bytes (NUL, ESC, ...), and numbers beyond a double's range.
+    Deeper input would overflow the stack or exhaust the memory.
+
 Usage
     auto d = sgf::Dictionary::fromFile("constant/cloudProperties");
     const auto& soil = d.subDict("soil");
@@ -99,9 +106,11 @@ public:
     /// Error for any key not in `allowed`, with "did you mean '...'?".
     void checkKeywords(std::initializer_list<std::string_view> allowed) const;
     void checkKeywords(const std::vector<std::string>& allowed) const;
-    /// As checkKeywords, but a primitive entry whose name is not close to any allowed keyword is
-    /// taken as a user variable (`dx 2; L #eval{100*$dx};`, as blockMeshDict users write);
-    /// a near-miss such as 'particleSpacng' is still an error with "did you mean".
+    /// As checkKeywords, but a primitive entry that is a user variable is accepted: one that a
+    /// `$name` of the file uses (`dx 2; L #eval{100*$dx};`, as blockMeshDict users write), or
+    /// that comes from an #include'd parameter file. Any other unknown entry is an error, so a
+    /// misspelt or renamed keyword (`g`, `gravityVector`, 'particleSpacng') is never taken
+    /// silently for a variable.
     void checkKeywordsAllowingVariables(const std::vector<std::string>& allowed) const;
 
     /// Throw an InputError located at `key` (or at the dictionary if key is empty).
@@ -121,6 +130,7 @@ public:
         TokenList tokens;                 ///< for primitive entries
         std::shared_ptr<Dictionary> dict; ///< for dictionary entries
         bool quotedKey = false; ///< key was a quoted string: a regular expression ("(U|k).*")
+        bool referenced = false; ///< a $name of the reading expanded it (a user variable)
     };
     const std::vector<Entry>& entries() const { return entries_; }
     std::vector<Entry>& entries() { return entries_; }

@@ -13,6 +13,10 @@ Description
 
 namespace sgf::dictionaryDetail {
 
+/// Deepest nesting of dictionaries and lists (together, across #include files) and of
+/// #eval parentheses and operators that a reading accepts (Dictionary.H, "Limits").
+constexpr int kMaxNesting = 1000;
+
 // ---- Tokenizer.C ----
 /// Split OpenFOAM text into tokens, dropping comments. `#eval{ ... }` becomes the word
 /// `#eval` followed by a string token holding the raw text between the braces;

@@ -65,6 +65,7 @@ private:
     const std::string& s_;
     const SourcePos& pos_;
     std::size_t i_ = 0;
+    int depth_ = 0; ///< recursion depth of unary(), through which every nesting passes
 
     [[noreturn]] void fail(const std::string& msg, bool showColumn = true) const {
         std::string r = pos_.str() + ": #eval: " + msg;
@@ -103,6 +104,12 @@ private:
         }
     }
     double unary() {
+        struct Depth {
+            int& d;
+            ~Depth() { --d; }
+        } guard{++depth_};
+        if (depth_ > kMaxNesting)
+            fail("nested more than " + std::to_string(kMaxNesting) + " levels deep (parentheses, signs, powers)");
         const char c = cur();
         if (c == '-') { ++i_; return -unary(); }
         if (c == '+') { ++i_; return unary(); }

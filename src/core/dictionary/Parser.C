@@ -19,6 +19,11 @@ using Entry = Dictionary::Entry;
 const std::vector<std::string> kDirectives = {"#include", "#includeIfPresent", "#sinclude",
                                               "#remove", "#inputMode", "#eval"};
 
+/// Limits of what one reading may build (Dictionary.H, "Limits"): deeper nesting would
+/// overflow the stack of the recursive reader, more copies would exhaust the memory.
+constexpr int kMaxIncludeDepth = 30;
+constexpr std::size_t kMaxExpandedTokens = 10000000;
+
 bool readWholeFile(const fs::path& p, std::string& text) {
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) return false;
@@ -78,6 +83,20 @@ public:
 
 private:
     std::string topFile_;
+    int nesting_ = 0;               ///< dictionaries open now, across #include files
+    std::size_t expanded_ = 0;      ///< tokens copied by $ expansion so far
+    /// Count tokens copied by a $ expansion; refuse a reading that copies too many.
+    void countExpansion(std::size_t n, const Token& at) {
+        expanded_ += n;
+        if (expanded_ > kMaxExpandedTokens)
+            fail(at.pos, "'" + at.text + "': $ expansions copied more than " + std::to_string(kMaxExpandedTokens) +
+                             " tokens (does a variable expand to itself, twice, level after level?)");
+    }
+    static std::size_t tokenCount(const Dictionary& d) {
+        std::size_t n = 0;
+        for (const auto& e : d.entries()) n += 1 + e.tokens.size() + (e.dict ? tokenCount(*e.dict) : 0);
+        return n;
+    }
     /// Literal keys per dictionary: where they were written. The file pointer identifies one
     /// reading of one file, so a second literal definition from the same reading is a duplicate.
     std::map<const Dictionary*, std::map<std::string, SourcePos>> literal_;
@@ -182,7 +201,11 @@ private:
             }
             target->parent = &d;
             recordLiteral(d, key);
+            if (++nesting_ > kMaxNesting)
+                fail(open.pos, "dictionaries nested more than " + std::to_string(kMaxNesting) +
+                                   " levels deep (at '" + key.text + "'" + inScope(d) + "; the limit of Dictionary.H)");
             parseEntries(*target, c, &open, depth);
+            --nesting_;
             return;
         }
         std::shared_ptr<Dictionary> dictValue;
@@ -234,6 +257,9 @@ private:
             ++nRaw;
             prevLine = t.pos.line;
             if (t.isPunct('(') || t.isPunct('[') || t.isPunct('{')) {
+                if (static_cast<int>(open.size()) + nesting_ >= kMaxNesting)
+                    fail(t.pos, "lists nested more than " + std::to_string(kMaxNesting) + " levels deep in entry '" +
+                                    key.text + "'" + inScope(d) + " (the limit of Dictionary.H)");
                 open.emplace_back(t.text[0], t.pos.line);
                 out.push_back(std::move(t));
             } else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) {
@@ -255,6 +281,8 @@ private:
                 out.push_back(std::move(t));
             } else if (t.isWord() && t.text[0] == '$') {
                 const Entry& e = lookup(d, t, "entry '" + key.text + "'" + where(d));
+                const_cast<Entry&>(e).referenced = true;
+                countExpansion(e.tokens.size() + (e.dict ? tokenCount(*e.dict) : 0), t);
                 if (e.dict) {
                     if (nRaw == 1 && open.empty() && !c.atEnd() && c.peek().isPunct(';')) {
                         dictValue = std::make_shared<Dictionary>(*e.dict);
@@ -307,6 +335,7 @@ private:
             v.text = s.substr(i, j - i);
             v.pos = ex.pos;
             const Entry& e = lookup(d, v, "#eval of entry '" + key.text + "'" + where(d));
+            const_cast<Entry&>(e).referenced = true;
             if (e.dict || e.tokens.size() != 1 || !e.tokens[0].isNumber())
                 fail(ex.pos, "#eval in entry '" + key.text + "': '" + v.text + "' is not a number (it is '" +
                                  (e.dict ? std::string("a dictionary") : shorten(joinTokens(e.tokens))) + "')");
@@ -386,9 +415,11 @@ private:
 
     void mergeVariable(Dictionary& d, const Token& t) {
         const Entry& e = lookup(d, t, "keyword position" + where(d));
+        const_cast<Entry&>(e).referenced = true;
         if (!e.dict)
             fail(t.pos, "'" + t.text + "' at keyword position must name a dictionary to merge, but it is '" +
                             shorten(joinTokens(e.tokens)) + "' (missing keyword?)");
+        countExpansion(tokenCount(*e.dict), t);
         const Dictionary src = *e.dict; // copy: d may be e.dict or contain it
         for (const Entry& x : src.entries()) mergeEntry(d, x);
     }
@@ -488,7 +519,9 @@ private:
         fs::path p(raw);
         if (p.is_relative() && t.pos.file) p = fs::path(*t.pos.file).parent_path() / p;
         p = p.lexically_normal();
-        if (depth > 30) fail(t.pos, "#include nested too deeply (does '" + raw + "' include itself?)");
+        if (depth >= kMaxIncludeDepth)
+            fail(t.pos, "#include nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (does '" + raw +
+                            "' include itself?)");
         std::string text;
         if (!readWholeFile(p, text)) {
             if (optional) return;

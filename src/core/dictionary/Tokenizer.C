@@ -25,6 +25,7 @@ public:
     Lexer(const std::string& s, const std::shared_ptr<const std::string>& file) : s_(s), file_(file) {}
 
     TokenList run() {
+        rejectControlBytes();
         for (;;) {
             skipSpaceAndComments();
             if (i_ >= s_.size()) break;
@@ -51,6 +52,22 @@ private:
 
     [[noreturn]] void fail(int line, const std::string& msg) const {
         throw InputError(SourcePos{file_, line}.str() + ": " + msg);
+    }
+
+    /// A control byte (NUL, ESC, ...) is no part of a dictionary: the file is binary or damaged.
+    /// Refused here, so that no keyword or message carries one (a NUL would cut the message).
+    void rejectControlBytes() const {
+        int line = 1;
+        for (const char ch : s_) {
+            const auto c = static_cast<unsigned char>(ch);
+            if (c == '\n') ++line;
+            else if ((c < 0x20 && c != '\t' && c != '\r' && c != '\f' && c != '\v') || c == 0x7f) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02x", c);
+                fail(line, std::string("invalid byte ") + hex +
+                               " (a control character: is this a text file? dictionaries are plain text)");
+            }
+        }
     }
 
     void push(Token::Kind k, std::string text, int line) {
@@ -222,6 +239,8 @@ private:
             const char nx = at(j);
             const bool delimAfter = j >= s_.size() || isDelim(nx) || nx == '(' || nx == ')' || nx == ',';
             if (end == cand.c_str() + cand.size() && delimAfter) {
+                if (!std::isfinite(v))
+                    fail(start, "number '" + cand + "' is beyond the range of a double (about 1.8e308)");
                 push(Token::Kind::number, cand, start);
                 out_.back().number = v;
                 out_.back().integer = cand.find_first_of(".eE") == std::string::npos;

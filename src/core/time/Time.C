@@ -12,6 +12,11 @@ namespace sgf {
 namespace fs = std::filesystem;
 
 namespace {
+std::string numberText(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
 volatile std::sig_atomic_t gSignal = 0;
 void onSignal(int s) { gSignal = s; }
 double wallNow() {
@@ -52,7 +57,11 @@ Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
         startTime_ = t.first;
         startTimeName_ = t.second;
     }
+    if (endTime_ < startTime_)
+        d.error("endTime", "endTime " + timeName(endTime_) + " is before the start time " + startTimeName_ +
+                               " (startFrom " + startFrom + "): nothing to run");
     time_ = startTime_;
+    checkSteps();
     deltaT_ = deltaTRequested_;
     clock0_ = wallNow();
     cpu0_ = cpuNow();
@@ -67,10 +76,25 @@ void Time::read() {
                      "deltaT", "writeControl", "writeInterval", "purgeWrite", "writeFormat",
                      "writePrecision", "writeCompression", "timeFormat", "timePrecision",
                      "runTimeModifiable", "adjustTimeStep", "maxCo", "maxDeltaT", "functions",
-                     "outputFormat", "libs"});
-    endTime_ = d.get<double>("endTime");
-    deltaTRequested_ = d.get<double>("deltaT");
-    if (!(deltaTRequested_ > 0)) d.error("deltaT", "deltaT must be positive");
+                     "outputFormat", "libs", "minDeltaT", "minDeltaTRatio", "maxSpeed",
+                     "maxKineticEnergy"});
+    // a number in (lo, hi] (or [lo, hi] with closedLow); the message gives the range
+    auto number = [&](const std::string& key, double v, double lo, double hi, const std::string& what,
+                      bool closedLow = false) {
+        if (!(closedLow ? v >= lo : v > lo) || !(v <= hi))
+            d.error(key, "expected " + what + ", found " + numberText(v) + "; valid range " +
+                             (closedLow ? "[" : "(") + numberText(lo) + ", " + numberText(hi) + "]");
+        return v;
+    };
+    auto integer = [&](const std::string& key, long deflt, long lo, long hi, const std::string& what) {
+        const double v = d.getOrDefault<double>(key, static_cast<double>(deflt));
+        if (!(v >= lo && v <= hi) || std::floor(v) != v)
+            d.error(key, "expected " + what + " (a whole number from " + std::to_string(lo) + " to " +
+                             std::to_string(hi) + "), found " + numberText(v));
+        return static_cast<long>(v);
+    };
+    endTime_ = number("endTime", d.get<double>("endTime"), -1e300, 1e300, "a finite end time [s]");
+    deltaTRequested_ = number("deltaT", d.get<double>("deltaT"), 0, 1e300, "a positive first or fixed step [s]");
     const std::string stop =
         d.getWordOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
     stopAt_ = stop == "endTime" ? StopAt::endTime
@@ -82,26 +106,84 @@ void Time::read() {
                   : wc == "runTime" ? WriteControl::runTime
                   : wc == "adjustableRunTime" ? WriteControl::adjustableRunTime
                   : wc == "clockTime" ? WriteControl::clockTime : WriteControl::cpuTime;
-    writeInterval_ = d.get<double>("writeInterval");
-    if (!(writeInterval_ > 0)) d.error("writeInterval", "writeInterval must be positive");
-    purgeWrite_ = d.getOrDefault<int>("purgeWrite", 0);
+    if (!d.found("writeInterval")) d.get<double>("writeInterval"); // the usual "missing keyword" message
+    if (writeControl_ == WriteControl::timeStep)
+        writeInterval_ = static_cast<double>(
+            integer("writeInterval", 1, 1, 1000000000000L, "the number of steps between writes (writeControl timeStep)"));
+    else
+        writeInterval_ = number("writeInterval", d.get<double>("writeInterval"), 0, 1e300,
+                                "a positive interval [s] (writeControl " + wc + ")");
+    purgeWrite_ = static_cast<int>(integer("purgeWrite", 0, 0, 1000000, "the number of time folders kept (0: all)"));
     binary_ = d.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary";
-    writePrecision_ = d.getOrDefault<int>("writePrecision", 6);
-    timePrecision_ = d.getOrDefault<int>("timePrecision", 6);
+    writePrecision_ = static_cast<int>(integer("writePrecision", 6, 1, 17, "significant digits of ascii output"));
+    timePrecision_ = static_cast<int>(integer("timePrecision", 6, 1, 17, "significant digits of time names"));
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
     adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
-    maxCo_ = d.getOrDefault<double>("maxCo", 0.3);
-    maxDeltaT_ = d.getOrDefault<double>("maxDeltaT", 1e30);
+    maxCo_ = number("maxCo", d.getOrDefault<double>("maxCo", 0.3), 0, 1,
+                    "a Courant number: the step is maxCo h/(c + |U|)");
+    maxDeltaT_ = number("maxDeltaT", d.getOrDefault<double>("maxDeltaT", 1e30), 0, 1e300, "a positive largest step [s]");
+    minDeltaT_ = d.found("minDeltaT") ? number("minDeltaT", d.get<double>("minDeltaT"), 0, 1e300,
+                                               "a positive smallest stable step [s]")
+                                      : 0;
+    minDeltaTRatio_ = number("minDeltaTRatio", d.getOrDefault<double>("minDeltaTRatio", 1e-3), 0, 1,
+                             "a fraction of the first stable step", true);
+    maxSpeed_ = d.found("maxSpeed") ? number("maxSpeed", d.get<double>("maxSpeed"), 0, 1e300, "a positive speed [m/s]")
+                                    : 0;
+    maxKineticEnergy_ = d.found("maxKineticEnergy") ? number("maxKineticEnergy", d.get<double>("maxKineticEnergy"), 0,
+                                                             1e300, "a positive energy [J]")
+                                                    : 0;
     outputFormat_ = d.getWordOrDefault("outputFormat", {"foam", "hdf5", "both"}, "foam");
     if (stopAt_ == StopAt::writeNow) requestStop(true);
     if (stopAt_ == StopAt::noWriteNow) requestStop(false);
 }
 
 std::string Time::timeName(double t) const {
+    if (t == 0) return "0"; // also -0
     char buf[64];
-    if (std::abs(t) < 1e-15) return "0";
     std::snprintf(buf, sizeof buf, "%.*g", timePrecision_, t);
     return buf;
+}
+
+std::string Time::writeName(std::string* note) {
+    const int before = timePrecision_;
+    std::string name = timeName(time_);
+    // a name of an earlier time: the start time's folder or this run's last write
+    auto taken = [&](const std::string& n) {
+        return (n == startTimeName_ && time_ != startTime_) || (n == lastWriteName_ && !lastWriteName_.empty());
+    };
+    while (taken(name) && timePrecision_ < 17) {
+        ++timePrecision_;
+        name = timeName(time_);
+    }
+    if (taken(name))
+        throw RunError("time " + timeName(time_) + ": its folder name would overwrite time " + name +
+                       " written before (the step is below the resolution of a double)");
+    if (note && timePrecision_ != before)
+        *note = "Increased the timePrecision from " + std::to_string(before) + " to " +
+                std::to_string(timePrecision_) + " to tell time " + name + " from the last written time";
+    lastWriteName_ = name;
+    return name;
+}
+
+void Time::checkSteps() const {
+    const bool timed = writeControl_ == WriteControl::runTime || writeControl_ == WriteControl::adjustableRunTime;
+    if (timed && (endTime_ - startTime_) / writeInterval_ > 1e7)
+        controlDict_.error("writeInterval", "writeInterval " + numberText(writeInterval_) + " s would write " +
+                                                numberText((endTime_ - startTime_) / writeInterval_) +
+                                                " time folders from " + startTimeName_ + " to endTime " +
+                                                numberText(endTime_) + " (at most 1e7)");
+    if (!adjustTimeStep_ && deltaTRequested_ < minDeltaT())
+        controlDict_.error("deltaT", "the fixed step " + numberText(deltaTRequested_) + " s is below minDeltaT " +
+                                         numberText(minDeltaT()) + " s (" +
+                                         (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
+                                         "): the run would take more than " +
+                                         numberText((endTime_ - startTime_) / deltaTRequested_) + " steps");
+}
+
+double Time::slotTime(long k) const { return static_cast<double>(k) * writeInterval_; }
+
+double Time::minDeltaT() const {
+    return minDeltaT_ > 0 ? minDeltaT_ : 1e-8 * std::max(endTime_ - startTime_, 1e-300);
 }
 
 void Time::setRestart(double t, long index, double dt) {
@@ -111,28 +193,41 @@ void Time::setRestart(double t, long index, double dt) {
     if (writeControl_ == WriteControl::timeStep)
         lastWriteSlot_ = index / std::max(1L, std::lround(writeInterval_));
     else
-        lastWriteSlot_ = std::lround(std::floor((t - 0.0) / writeInterval_ + 1e-9));
+        lastWriteSlot_ = static_cast<long>(std::floor(t / writeInterval_ + 1e-6));
 }
 
 double Time::chooseDeltaT(double stable) {
     double dt = adjustTimeStep_ ? std::min(stable, maxDeltaT_) : deltaTRequested_;
     if (adjustTimeStep_ && index_ > 0) dt = std::min(dt, 1.2 * deltaT_); // no sudden growth (also after a restart)
-    if (writeControl_ == WriteControl::adjustableRunTime && adjustTimeStep_) {
-        const double next = (lastWriteSlot_ + 1) * writeInterval_;
-        const double left = next - time_;
-        if (left > 0) {
-            const double nSteps = std::ceil(left / dt * (1 - 1e-12));
-            dt = left / std::max(1.0, nSteps);
+    // the time this step may not pass: endTime, or with adjustableRunTime the next write
+    // time when that comes first (within round-off of endTime it is the same time: a run
+    // stopped there aims at the very number a run going on aims at)
+    double target = endTime_;
+    const bool adjustable = writeControl_ == WriteControl::adjustableRunTime && adjustTimeStep_;
+    if (adjustable) {
+        const double next = slotTime(lastWriteSlot_ + 1);
+        if (next <= endTime_ + 1e-9 * writeInterval_) target = next;
+    }
+    const double left = target - time_;
+    landing_ = false;
+    if (left > 0) {
+        if (adjustable) {
+            const double nSteps = std::max(1.0, std::ceil(left / dt * (1 - 1e-12)));
+            dt = left / nSteps;
+            landing_ = nSteps == 1;
+        } else if (dt >= left * (1 - 1e-12)) {
+            dt = left;
+            landing_ = true;
         }
     }
-    const double toEnd = endTime_ - time_;
-    if (toEnd > 0 && dt > toEnd) dt = toEnd;
+    target_ = target;
     deltaT_ = dt;
     return dt;
 }
 
 void Time::increment() {
-    time_ += deltaT_;
+    time_ = landing_ ? target_ : time_ + deltaT_; // a step that ends on a write or the end ends there exactly
+    landing_ = false;
     ++index_;
     writeTime_ = false;
     switch (writeControl_) {
@@ -141,7 +236,7 @@ void Time::increment() {
         break;
     case WriteControl::runTime:
     case WriteControl::adjustableRunTime: {
-        const long slot = std::lround(std::floor(time_ / writeInterval_ + 1e-6));
+        const long slot = static_cast<long>(std::floor(time_ / writeInterval_ + 1e-6));
         if (slot > lastWriteSlot_) { writeTime_ = true; lastWriteSlot_ = slot; }
         break;
     }
@@ -156,12 +251,17 @@ void Time::increment() {
     if (signalled()) requestStop(true);
     if (stopAt_ == StopAt::nextWrite && writeTime_) stopNow_ = true;
     if (stopNow_ && stopWrite_) writeTime_ = true;
-    if (time_ >= endTime_ - 1e-9 * std::max(deltaT_, 1e-30)) writeTime_ = true; // always write the end
+    if (reachedEnd()) writeTime_ = true; // always write the end
 }
 
-bool Time::running() const {
-    return !stopNow_ && time_ < endTime_ - 1e-9 * std::max(deltaT_, 1e-30);
+bool Time::reachedEnd() const {
+    // within round-off of endTime, or of the write time next to it (chooseDeltaT aims there)
+    const double tol = std::max(1e-9 * std::max(deltaT_, 1e-300),
+                                writeControl_ == WriteControl::adjustableRunTime ? 1e-9 * writeInterval_ : 0.0);
+    return time_ >= endTime_ - tol;
 }
+
+bool Time::running() const { return !stopNow_ && !reachedEnd(); }
 
 void Time::requestStop(bool write) {
     stopNow_ = true;
@@ -176,7 +276,15 @@ bool Time::readIfModified() {
     std::error_code ec;
     auto stamp = fs::last_write_time(controlDictPath(), ec);
     if (ec || stamp == controlDictStamp_) return false;
-    read();
+    const Time before = *this; // a bad edit keeps every old setting, not some of them
+    try {
+        read();
+        checkSteps();
+    } catch (...) {
+        *this = before;
+        controlDictStamp_ = stamp; // (reported once, not at every check)
+        throw;
+    }
     return true;
 }
 

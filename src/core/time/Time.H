@@ -11,6 +11,23 @@ Description
         runTimeModifiable yes;       // controlDict re-read when it changes
         functions { ... }
     SIGINT/SIGTERM request "write now and stop" (checked every step).
+
+    Guards against a run that cannot end or has diverged (docs/reliability.md):
+        minDeltaT      1e-9;   // stop when the stable step falls below it
+                               // (default 1e-8 (endTime - startTime): 1e8 steps)
+        minDeltaTRatio 1e-3;   // stop when it falls below this fraction of the run's
+                               // first stable step (a blow-up)
+        maxSpeed       20;     // stop when a soil particle is faster [m/s] (default
+                               // from the case's scales: SphCloud::speedBound)
+        maxKineticEnergy 100;  // stop when the soil's kinetic energy is larger [J]
+                               // (default SphCloud::kineticEnergyBound)
+
+    Write times are counted, not summed: the k-th write of runTime and
+    adjustableRunTime is at k writeInterval, and a step that ends on a write or
+    on endTime ends exactly there, so a run stopped at any write time and
+    restarted takes the same steps as one that went straight through. A time
+    name that would collide with the start time's or the last write's gets more
+    digits (as OpenFOAM grows timePrecision).
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
 
@@ -43,6 +60,13 @@ public:
 
     bool adjustTimeStep() const { return adjustTimeStep_; }
     double maxCo() const { return maxCo_; }
+    /// Floor of the stable step [s] (minDeltaT, or its default from the run's span).
+    double minDeltaT() const;
+    double minDeltaTRatio() const { return minDeltaTRatio_; }
+    /// maxSpeed [m/s]; 0 when not set (the cloud's bound applies).
+    double maxSpeed() const { return maxSpeed_; }
+    /// maxKineticEnergy [J]; 0 when not set (the cloud's bound applies).
+    double maxKineticEnergy() const { return maxKineticEnergy_; }
     bool binary() const { return binary_; }
     int writePrecision() const { return writePrecision_; }
     const std::string& outputFormat() const { return outputFormat_; } ///< foam | hdf5 | both
@@ -59,6 +83,12 @@ public:
     bool running() const;
     /// True when the state should be written after this step.
     bool writeTime() const { return writeTime_; }
+    /// Name of the time folder to write now: timeName(), with more digits (kept for the
+    /// rest of the run) when it would equal the start time's or the last write's name;
+    /// `note` says so. Throws RunError when 17 digits cannot tell them apart.
+    std::string writeName(std::string* note = nullptr);
+    /// Name of this run's last write ("" before the first).
+    const std::string& lastWriteName() const { return lastWriteName_; }
     /// Signals, stopAt writeNow/noWriteNow edits: ask to stop (writing or not).
     void requestStop(bool write);
     bool stopRequested() const { return stopNow_; }
@@ -77,11 +107,19 @@ public:
 
 private:
     void read();
+    bool reachedEnd() const;
+    void checkSteps() const; ///< a fixed deltaT not below minDeltaT, at most 1e7 writes
+    /// Time of the k-th write slot (k writeInterval, computed the same way everywhere).
+    double slotTime(long k) const;
     std::filesystem::path caseDir_;
     Dictionary controlDict_;
     std::filesystem::file_time_type controlDictStamp_;
     double time_ = 0, startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaTRequested_ = 0;
     double maxCo_ = 0.3, maxDeltaT_ = 1e30, writeInterval_ = 1;
+    double minDeltaT_ = 0, minDeltaTRatio_ = 1e-3, maxSpeed_ = 0, maxKineticEnergy_ = 0; ///< 0: the default
+    double target_ = 0;     ///< the write or end time this step ends on exactly, when landing_
+    bool landing_ = false;
+    std::string lastWriteName_;
     long index_ = 0;
     std::string startTimeName_;
     WriteControl writeControl_ = WriteControl::timeStep;

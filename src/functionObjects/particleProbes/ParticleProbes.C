@@ -66,6 +66,7 @@ public:
                                       ". Valid fields:" + list);
             }
             files_.emplace_back(dir / field);
+            paths_.push_back(dir / field);
             auto& o = files_.back();
             if (!o) throw RunError("cannot write " + (dir / field).string());
             o.precision(10);
@@ -105,6 +106,9 @@ public:
     }
 
 private:
+    void checkOutput() const override {
+        for (std::size_t k = 0; k < files_.size(); ++k) checkStream(files_[k], paths_[k]);
+    }
     static void vec(std::ostream& o, const Vec3& v) { o << '(' << v.x << ' ' << v.y << ' ' << v.z << ')'; }
     static void ten(std::ostream& o, const SymmTensor& t) {
         o << '(' << t.xx << ' ' << t.xy << ' ' << t.xz << ' ' << t.yy << ' ' << t.yz << ' ' << t.zz << ')';
@@ -113,6 +117,7 @@ private:
     std::vector<long> id_;
     std::vector<std::string> fields_;
     std::vector<std::ofstream> files_;
+    std::vector<std::filesystem::path> paths_;
 };
 
 SGF_REGISTER(FunctionObject, ParticleProbes, "particleProbes")

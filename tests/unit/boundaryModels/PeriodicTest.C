@@ -24,6 +24,7 @@ std::string props(const std::string& boundaries) {
         integrator { type leapFrog; }
         artificialViscosity { type none; }
         materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries { )" + boundaries + " }\n";
 }
 } // namespace

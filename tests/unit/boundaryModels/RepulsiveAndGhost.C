@@ -38,6 +38,7 @@ TEST(RepulsiveBoundary, StopsAParticleThrownAtTheWall) {
     const auto props = Dictionary::fromString(R"(
         kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }
         materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries { floor { type repulsive; D 1.0; r0 0.01; } })");
     SphCloud cloud("soil", props, g, soil, &walls);
     double yMin = 1;

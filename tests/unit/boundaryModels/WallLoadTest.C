@@ -40,7 +40,7 @@ SphCloud block(const std::string& floorModel, double p, int nx, int ny, double d
     walls.vectorFields = {{"wallNormal", std::vector<Vec3>(nw, {0, 1, 0})}};
     const auto props = Dictionary::fromString(
         "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
         "boundaries { floor { " + floorModel + " } }\n" + extra);
     return SphCloud("soil", props, g, soil, &walls);
 }
@@ -126,7 +126,7 @@ TEST(SurfaceLoad, PressureOnTheTopRowPushesDownWithPTimesTheWidth) {
     soil.labelFields = {{"material", mat}, {"origId", ids}};
     const auto props = Dictionary::fromString(
         "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
         "surfaceLoads { top { type pressure; p 2e3; normal (0 1 0); min (-1 0.03 -1); max (1 1 1); } }");
     SphCloud c("soil", props, g, soil, nullptr);
     c.computeRates();
@@ -144,7 +144,7 @@ TEST(SurfaceLoad, PressureOnTheTopRowPushesDownWithPTimesTheWidth) {
     // a box that holds no particle is an error naming the load
     const auto empty = Dictionary::fromString(
         "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+        "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
         "surfaceLoads { top { type pressure; p 2e3; normal (0 1 0); min (5 5 5); max (6 6 6); } }");
     EXPECT_THROW(SphCloud("soil", empty, g, soil, nullptr), InputError);
 }

@@ -54,6 +54,7 @@ TEST(WallMotion, WallTravelsTheIntegralOfItsHistory) {
     const auto props = Dictionary::fromString(R"(
         kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }
         materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries { piston { type ghostParticles; velocity table ((0 (0 0 0)) (0.1 (0 0.2 0)) (1 (0 0.2 0))); } })");
     SphCloud cloud("soil", props, g, soil, &walls);
     const double dt = 1e-3;
@@ -85,6 +86,7 @@ TEST(WallMotion, RotatingWallStaysOnItsCircle) {
     const auto props = Dictionary::fromString(R"(
         kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }
         materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries { blade { type ghostParticles; slip noSlip; betaMax 1;
                              rotation { origin (0.1 0 0); axis (0 0 2); omega 2; } } })");
     SphCloud cloud("soil", props, g, soil, &walls);
@@ -118,6 +120,7 @@ TEST(WallMotion, RegionWallsNeedNoSlipAndBetaOne) {
     const auto props = Dictionary::fromString(R"(
         kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }
         materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries { box { type ghostParticles; slip noSlip; } })");
     try {
         SphCloud cloud("soil", props, g, soil, &walls);

@@ -65,6 +65,7 @@ TEST(ElasticWave, PWaveSpeedWithinTwoPercent) {
         integrator { type leapFrog; }
         artificialViscosity { type none; }
         materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
+        gravity (0 0 0);
         boundaries
         {
             bottom { type symmetryPlane; point (0 0 0); normal (0 1 0); }

@@ -38,7 +38,7 @@ SphCloud patch(int dim, bool correct) {
     soil.vectorFields = {{"U", U}};
     const auto props = Dictionary::fromString(
         std::string("kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-                    "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+                    "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
                     "kernelGradientCorrection ") + (correct ? "yes;" : "no;"));
     return SphCloud("soil", props, g, soil, nullptr);
 }

@@ -85,6 +85,7 @@ double quarterTurnError(int nSteps) {
         artificialViscosity { type none; }
         kernelGradientCorrection yes;
         materials { solid { type linearElastic; rho 1e6; E 1e-3; nu 0.3; } }
+        gravity (0 0 0);
     )";
     SphCloud cloud("soil", Dictionary::fromString(props), b.geom, b.soil, nullptr);
     const double T = 0.5 * M_PI / w, dt = T / nSteps;

@@ -45,7 +45,7 @@ struct Patch {
     SphCloud cloud(const std::string& tensile) const {
         const auto props = Dictionary::fromString(
             "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
-            "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n"
+            "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
             "tensileInstability { " + tensile + " }");
         return SphCloud("soil", props, g, soil, nullptr);
     }
@@ -152,7 +152,7 @@ TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
         const auto props = Dictionary::fromString(
             "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
             "kernelGradientCorrection yes;\n"
-            "materials { m { type linearElastic; rho 1e6; E 1e-6; nu 0.3; } }\n"
+            "materials { m { type linearElastic; rho 1e6; E 1e-6; nu 0.3; } } gravity (0 0 0);\n"
             "tensileInstability { " + tensile + " }");
         SphCloud c("soil", props, b.geom, b.soil, nullptr);
         c.computeRates(); // the velocity gradient the correction uses
