@@ -35,7 +35,7 @@ void SphCloud::measureStartScales() {
     // the height a particle can fall: the span of soil and walls along gravity
     const double g = mag(gravity_);
     const Vec3 down = g > 0 ? (1.0 / g) * gravity_ : Vec3{};
-    double lo = 1e300, hi = -1e300, v2 = 0, kinetic = 0;
+    double lo = 1e300, hi = -1e300, v2 = 0, kinetic = 0, work = 0;
     soilMass_ = 0;
     for (std::size_t i = 0; i < f_.nSoil + f_.nWall; ++i) {
         lo = std::min(lo, dot(f_.x[i], down));
@@ -43,11 +43,12 @@ void SphCloud::measureStartScales() {
         if (i >= f_.nSoil) continue;
         v2 = std::max(v2, mag2(f_.v[i]));
         kinetic += 0.5 * f_.m[i] * mag2(f_.v[i]);
+        work += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
         soilMass_ += f_.m[i];
     }
     const double fall = (hi > lo ? hi - lo : 0.0) + geom_.spacing;
     speedScale2_ = v2 + 2 * g * fall;
-    energyScale_ = kinetic + elasticEnergy() + soilMass_ * g * fall;
+    energyScale_ = kinetic + elasticEnergy() - work;
 }
 
 double SphCloud::fastestWall() {
@@ -61,10 +62,10 @@ double SphCloud::speedBound() {
     return bound > 0 ? bound : 1e300; // at rest and weightless, with walls at rest: no bound
 }
 
-double SphCloud::kineticEnergyBound() {
+double SphCloud::kineticEnergyBound(double gravityWork, bool updateWalls) {
     measureStartScales();
-    const double uw = fastestWall(), bound = 2 * energyScale_ + 5 * soilMass_ * uw * uw;
-    return bound > 0 ? bound : 1e300;
+    const double uw = updateWalls ? fastestWall() : wallSpeedMax_;
+    return 2 * std::max(energyScale_ + gravityWork, 0.0) + 50 * soilMass_ * uw * uw;
 }
 
 std::string SphCloud::describeWorstParticle() const {

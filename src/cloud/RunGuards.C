@@ -33,15 +33,18 @@ double RunGuards::stableDeltaT(std::string& limiter) {
                      "; reduce maxCo or deltaT, or set maxSpeed in system/controlDict if the speed is real)",
                  cloud_.describeWorstParticle());
     }
-    if (health.kinetic > energyBound_) {
+    if (time_.maxKineticEnergy() > 0 ? health.kinetic > time_.maxKineticEnergy()
+                                     : health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, false) &&
+                                           health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, true)) {
         const bool set = time_.maxKineticEnergy() > 0;
-        energyBound_ = set ? time_.maxKineticEnergy() : cloud_.kineticEnergyBound();
-        if (health.kinetic > energyBound_)
-            stop("the run has diverged: the kinetic energy " + num(health.kinetic) + " J exceeds maxKineticEnergy " +
-                     num(energyBound_) + " J (" +
-                     (set ? std::string("controlDict") : "the default: 2 (K0 + E0 + M|g|H) + 5 M Uw^2 of the case") +
-                     ": more than the start and a fall through the domain's height can release; reduce maxCo or deltaT)",
-                 cloud_.describeWorstParticle());
+        stop("the run has diverged: the kinetic energy " + num(health.kinetic) + " J exceeds " +
+                 (set ? "maxKineticEnergy " + num(time_.maxKineticEnergy()) + " J (controlDict)"
+                      : num(cloud_.kineticEnergyBound(health.gravityWork, false)) +
+                            " J, twice what the energy balance allows (K0 + E0 + the work of gravity, " +
+                            num(health.gravityWork) + " J, and of the walls; set maxKineticEnergy in "
+                            "system/controlDict if this is real)") +
+                 "; reduce maxCo or deltaT",
+             cloud_.describeWorstParticle());
     }
     const bool first = firstStable_ == 0;
     if (first) firstStable_ = stable;

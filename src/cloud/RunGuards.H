@@ -43,7 +43,6 @@ private:
     SphCloud& cloud_;
     double firstStable_ = 0;
     double speedBound_ = 0;  ///< the bound last computed (recomputed when a particle passes it)
-    double energyBound_ = 0; ///< the same for the kinetic energy
 };
 
 } // namespace sgf

@@ -77,6 +77,7 @@ public:
     struct Health {
         double vMax = 0;     ///< largest speed [m/s]
         double kinetic = 0;  ///< kinetic energy sum m |U|^2 / 2 [J] (per metre of depth in 2-D)
+        double gravityWork = 0; ///< work of gravity since the particles were made, sum m g.(x - x0) [J]
         bool finite = true;  ///< every U and dU/dt finite and every rho positive
     };
     /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); with `kernelGradientCorrection
@@ -88,11 +89,12 @@ public:
     /// gravity (plus a spacing) and Uw the fastest wall particle so far: ten times the speed that the start's
     /// kinetic energy, a fall from the top of the domain to its bottom and the walls' motion can give.
     double speedBound();
-    /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + M |g| H) + 5 M Uw^2,
-    /// with K0 and E0 the start's kinetic and elastic energy and M the soil's mass: twice the
-    /// energy the start and a fall from the top of the domain to its bottom can release, plus ten times the
-    /// kinetic energy of the soil moving with the fastest wall.
-    double kineticEnergyBound();
+    /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + W - W0) + 50 M Uw^2,
+    /// with K0, E0 and W0 the start's kinetic energy, elastic energy and gravity work, W the
+    /// gravity work now (Health::gravityWork) and M the soil's mass: twice what the energy
+    /// balance allows the soil (K <= K0 + E0 + W - W0, less what it dissipates), plus a hundred
+    /// times the kinetic energy of the soil moving with the fastest wall (walls do work too).
+    double kineticEnergyBound(double gravityWork, bool updateWalls);
     /// The particle that trips a guard, as a sentence: the first with a non-finite or
     /// non-positive field, else the fastest ("particle 12 (origId 40) at (x y z): |U| = ...").
     std::string describeWorstParticle() const;
@@ -250,7 +252,7 @@ private:
     /// Any other change of the state drops them (evolve, the rates, kick, drift, fields()).
     struct StepChecks {
         bool boundsValid = false; ///< cMax, aMax, vMax, finite are those of the state now
-        double cMax = 0, aMax = 0, vMax = 0, kinetic = 0;
+        double cMax = 0, aMax = 0, vMax = 0, kinetic = 0, gravityWork = 0;
         bool finite = true;
         bool movedKnown = false;  ///< moved answers needsRebuild for the positions now
         bool moved = false;
@@ -279,7 +281,7 @@ private:
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
-    double energyScale_ = -1; ///< K0 + E0 + M |g| H of kineticEnergyBound (set at the first call)
+    double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)
     double soilMass_ = 0;
     void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
     double fastestWall();      ///< wallSpeedMax_, brought up to date

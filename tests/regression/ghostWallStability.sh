@@ -29,6 +29,8 @@ writeControl    adjustableRunTime;
 writeInterval   0.6;
 writeFormat     binary;
 writePrecision  8;
+maxSpeed        100;    // the growth of betaMax 1 is what the test measures: the run's guard
+maxKineticEnergy 1e6;   // (10 times the base's creep, 1e-8 m/s, by default) would stop it
 END
     } > "$c/system/controlDict"
     { foamHeader setParticlesDict; cat <<'END'

@@ -15,7 +15,7 @@ Description
 Limits
     A reading refuses, with the file and line: dictionaries and lists nested more
     than 1000 levels deep (kMaxNesting, also #eval's parentheses and signs),
-    #include more than 30 files deep, $ expansions that copy more than 1e7
+    #include more than 30 files deep, $ expansions that copy more than 1e6
     tokens, control bytes (NUL, ESC, ...), and numbers beyond a double's range.
     Deeper input would overflow the stack or exhaust the memory.
 

@@ -22,7 +22,7 @@ const std::vector<std::string> kDirectives = {"#include", "#includeIfPresent", "
 /// Limits of what one reading may build (Dictionary.H, "Limits"): deeper nesting would
 /// overflow the stack of the recursive reader, more copies would exhaust the memory.
 constexpr int kMaxIncludeDepth = 30;
-constexpr std::size_t kMaxExpandedTokens = 10000000;
+constexpr std::size_t kMaxExpandedTokens = 1000000;
 
 bool readWholeFile(const fs::path& p, std::string& text) {
     std::error_code ec;
