@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <unordered_map>
 
@@ -68,6 +69,8 @@ private:
         while (i_ < t_.size() && !t_[i_].isPunct(')')) {
             if (!t_[i_].isNumber() || !t_[i_].integer)
                 fail(i_, "expected an integer in " + what + ", found " + found(i_));
+            if (!(std::fabs(t_[i_].number) < 1e15))
+                fail(i_, "expected an integer below 1e15 in " + what + ", found " + found(i_));
             v.push_back(static_cast<long>(t_[i_++].number));
         }
         expectPunct(')', "')' closing " + what);
@@ -99,7 +102,7 @@ private:
                 fail(dv, "wrong list length: " + nth + ": divisions need 3 numbers (nx ny nz), found " +
                              std::to_string(n.size()));
             for (int c = 0; c < 3; ++c) {
-                if (n[c] < 1) fail(dv, nth + ": divisions must be >= 1");
+                if (n[c] < 1) fail(dv, nth + ": divisions must be >= 1, found " + std::to_string(n[c]));
                 b.n[c] = n[c];
             }
             b.hasDivisions = true;
@@ -184,9 +187,16 @@ const int kEdges3[3][4][2] = {{{0, 1}, {3, 2}, {7, 6}, {4, 5}},
                               {{0, 4}, {1, 5}, {2, 6}, {3, 7}}};
 const char* kDir = "xyz";
 
+/// A whole number as written (no exponent up to 1e15).
+std::string whole(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.15g", v);
+    return b;
+}
+
 } // namespace
 
-Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double spacing) {
+Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double spacing, ParticleBudget& budget) {
     if (!d.found("vertices")) d.error("", "keyword 'vertices' is missing (or use setParticles -mesh)");
     if (!d.found("blocks")) d.error("", "keyword 'blocks' is missing (or use setParticles -mesh)");
     std::vector<Vec3> verts = d.get<std::vector<Vec3>>("vertices");
@@ -198,7 +208,8 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
     double dx = spacing;
     std::string dxFrom = spacing > 0 ? "particleSpacing" : "";
     std::vector<BlockMap> maps;
-    std::vector<std::array<long, 3>> divs;
+    std::vector<std::array<double, 3>> divs; // cells along each direction (doubles: counted before made)
+    std::vector<int> zoneOf;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
         const Block& b = blocks[k];
         const std::string nth = "block " + std::to_string(k) + " (" + b.text + ")";
@@ -231,7 +242,7 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                        "; e.g. swap the order of the face (0 3 2 1 -> 0 1 2 3)");
         }
         // spacing: every edge / its divisions must be dx
-        std::array<long, 3> n{1, 1, 1};
+        std::array<double, 3> n{1, 1, 1};
         for (int e = 0; e < dim; ++e) {
             for (int q = 0; q < (dim == 3 ? 4 : 2); ++q) {
                 const int a = kEdges3[e][q][0], bb = kEdges3[e][q][1];
@@ -240,15 +251,15 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                 const double len = mag(diff);
                 const std::string edge = "edge " + std::to_string(b.verts[a]) + "-" + std::to_string(b.verts[bb]) +
                                          " (" + kDir[e] + " direction of the block, " + num(len) + " m)";
-                long ne;
+                double ne;
                 if (b.hasDivisions) {
                     ne = b.n[e];
                 } else {
                     if (!(dx > 0))
                         failAt(b.pos, "blocks", d.scope(),
                                nth + " has no divisions (nx ny nz) and there is no particleSpacing: give one of them");
-                    ne = std::lround(len / dx);
-                    if (ne < 1 || std::abs(len - ne * dx) > 1e-6 * len)
+                    ne = std::round(len / dx);
+                    if (!(ne >= 1) || !(std::abs(len - ne * dx) <= 1e-6 * len))
                         failAt(b.pos, "blocks", d.scope(),
                                nth + ": " + edge + " is not a multiple of particleSpacing " + num(dx) + " m (" +
                                    num(len / dx) + " spacings): move the vertices or change particleSpacing");
@@ -260,11 +271,11 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                 const double h = len / ne;
                 if (!(dx > 0)) {
                     dx = h;
-                    dxFrom = "block " + std::to_string(k) + ", " + edge + " / " + std::to_string(ne);
+                    dxFrom = "block " + std::to_string(k) + ", " + edge + " / " + whole(ne);
                 } else if (std::abs(h - dx) > 1e-6 * dx) {
                     failAt(b.pos, "blocks", d.scope(),
                            nth + ": the spacing along " + edge + " is " + num(h) + " m (" + num(len) + " / " +
-                               std::to_string(ne) + ") but the particle spacing is " + num(dx) + " m (" + dxFrom +
+                               whole(ne) + ") but the particle spacing is " + num(dx) + " m (" + dxFrom +
                                "): particles need one spacing in every direction and every block; change the divisions" +
                                (spacing > 0 ? "" : " or give particleSpacing"));
                 }
@@ -286,16 +297,37 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                 zi = static_cast<int>(it - c.zoneNames.begin());
             }
         }
-        // particles
-        const long nz = dim == 3 ? n[2] : 1;
-        for (long kk = 0; kk < nz; ++kk)
+        zoneOf.push_back(zi);
+    }
+    // count the lattice points before making them (a mistyped spacing would fill the memory)
+    double total = 0, most = -1;
+    std::size_t big = 0;
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const double nk = divs[k][0] * divs[k][1] * (dim == 3 ? divs[k][2] : 1.0);
+        total += nk;
+        if (!(nk <= most)) { most = nk; big = k; }
+    }
+    {
+        const auto& n = divs[big];
+        const std::string msg = budget.add(
+            total, "the blocks make " + num(total) + " lattice points (block " + std::to_string(big) + " (" +
+                       blocks[big].text + "): " + whole(n[0]) + " x " + whole(n[1]) +
+                       (dim == 3 ? " x " + whole(n[2]) : std::string()) + " cells of " + num(dx) + " m)");
+        if (!msg.empty()) failAt(blocks[big].pos, "blocks", d.scope(), msg);
+    }
+    // particles
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const BlockMap& m = maps[k];
+        const long n[3] = {static_cast<long>(divs[k][0]), static_cast<long>(divs[k][1]),
+                           dim == 3 ? static_cast<long>(divs[k][2]) : 1L};
+        for (long kk = 0; kk < n[2]; ++kk)
             for (long j = 0; j < n[1]; ++j)
                 for (long i = 0; i < n[0]; ++i) {
-                    const double lo[3] = {double(i) / n[0], double(j) / n[1], double(kk) / nz};
-                    const double hi[3] = {double(i + 1) / n[0], double(j + 1) / n[1], double(kk + 1) / nz};
+                    const double lo[3] = {double(i) / n[0], double(j) / n[1], double(kk) / n[2]};
+                    const double hi[3] = {double(i + 1) / n[0], double(j + 1) / n[1], double(kk + 1) / n[2]};
                     c.x.push_back(m.at(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])));
                     c.volume.push_back(m.volume(lo, hi));
-                    c.zone.push_back(zi);
+                    c.zone.push_back(zoneOf[k]);
                     c.source.push_back(static_cast<int>(k));
                 }
     }

@@ -47,7 +47,7 @@ int indexOf(std::vector<std::string>& names, const std::string& n) {
 ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     d.checkKeywordsAllowingVariables({"convertToMeters", "scale", "dimension", "particleSpacing", "vertices", "blocks", "edges",
                      "boundary", "patches", "defaultPatch", "mergePatchPairs", "materials", "defaultMaterial",
-                     "density", "initialStress", "regions", "walls"});
+                     "density", "initialStress", "regions", "walls", "maxParticles"});
     ParticleSetup s;
     s.fromMesh = opt.fromMesh;
     if (!d.found("dimension")) d.error("", "keyword 'dimension' is missing: 2 (plane strain, x-y) or 3");
@@ -70,8 +70,13 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
         if (!empty) d.error("edges", "curved edges are not supported: particles need straight blocks (use edges ();)");
     }
 
+    ParticleBudget budget = particleBudget(d);
     Candidates c = opt.fromMesh ? meshCandidates(opt.caseDir, d, s.dim, scale, spacing, s.notes)
-                                : buildBlockLattice(d, s.dim, scale, spacing);
+                                : buildBlockLattice(d, s.dim, scale, spacing, budget);
+    if (opt.fromMesh) {
+        const std::string msg = budget.add(double(c.size()), "constant/polyMesh has " + std::to_string(c.size()) + " cells");
+        if (!msg.empty()) d.error("", msg);
+    }
     s.dx = c.dx;
     s.nCandidates = static_cast<long>(c.size());
     s.zoneNames = c.zoneNames;
@@ -110,7 +115,7 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
                                  ": name the zone or give them a material with 'defaultMaterial sand;'");
 
     // regions
-    const RegionResult rr = applyRegions(d, c, s.dim, scale);
+    const RegionResult rr = applyRegions(d, c, s.dim, scale, budget);
     std::vector<int> regionMat;
     for (const auto& n : rr.materialNames) regionMat.push_back(indexOf(all, n));
     std::vector<int> matOf(c.size(), -1);
@@ -178,7 +183,7 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
         s.soil.U.push_back(rr.U[p]);
     }
     initialStress(d, opt.caseDir, s);
-    buildWalls(d, s.dim, scale, c, s.materialDensity[0], s);
+    buildWalls(d, s.dim, scale, c, s.materialDensity[0], budget, s);
     // walls made of lattice points by regions (action wall <name>): a container of any shape, a
     // vane blade. Each particle gets the normal and distance of its region's nearest surface
     // (Regions.C, surfaceOf); a polygon's get none (the solver then needs noSlip and betaMax 1)

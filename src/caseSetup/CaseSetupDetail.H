@@ -21,6 +21,30 @@ namespace sgf::caseSetupDetail {
 std::string str(const Vec3& v);
 std::string num(double v);
 
+// ---- ParticleBudget.C ----
+/// Memory per particle (soil or wall) of setParticles (its arrays and the written clouds: about
+/// 450 bytes measured) and of the solver (neighbour lists, rates, model state: about 1400 bytes
+/// in 2-D, up to 2800 per soil particle in 3-D); maximum resident sizes from /usr/bin/time -v at
+/// two spacings of tutorials/granularColumn2D and rectangularColumn/threeD.
+constexpr int kSetupBytesPerParticle = 500;
+constexpr int kSolverBytesPerParticle = 3000;
+/// Physical memory of the machine [bytes], or the cgroup's limit when smaller (0: unknown).
+double machineMemoryBytes();
+/// The most particles (soil and walls) one setup may make, and those counted so far. Each part
+/// counts what it will make (an upper bound) before it allocates it.
+struct ParticleBudget {
+    double limit = 0;      ///< particles
+    std::string limitText; ///< where the limit comes from, for messages
+    bool userLimit = false;
+    double used = 0;       ///< particles counted so far
+    /// Count n more particles that `what` ("the blocks make ...") makes. Returns the error
+    /// message when the total passes the limit or n is not a count, else "".
+    std::string add(double n, const std::string& what);
+};
+/// `maxParticles N;` of d, else what the machine's memory holds at kSetupBytesPerParticle
+/// (at most 2^31 - 1: the solver's particle indices are 32-bit).
+ParticleBudget particleBudget(const Dictionary& d);
+
 /// Particles before regions: one per lattice point (block cell) or mesh cell.
 struct Candidates {
     std::vector<Vec3> x;
@@ -38,8 +62,8 @@ struct Candidates {
 // ---- BlockLattice.C ----
 /// The lattice of `blocks` over `vertices` (scaled by `scale`). `spacing` > 0 is the
 /// particleSpacing [m] (0: from the divisions). Throws InputError (inverted or
-/// overlapping blocks, inconsistent spacing, bad lists).
-Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double spacing);
+/// overlapping blocks, inconsistent spacing, bad lists, more lattice points than the budget).
+Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double spacing, ParticleBudget& budget);
 
 // ---- PolyMeshCells.C ----
 struct PolyMeshCells {
@@ -79,7 +103,8 @@ struct RegionResult {
     std::vector<long> count;                ///< particles selected per region
     std::vector<std::string> regionNames;   ///< "0 box", ...
 };
-RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale);
+/// Regions filled at their own spacing count their cells in `budget` before they are filled.
+RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale, ParticleBudget& budget);
 
 /// Sub-dictionaries of a list entry `key ( word { ... } word { ... } )`, each
 /// with its entries' real file positions; `types` receives the words.
@@ -87,9 +112,10 @@ std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key,
                                  std::vector<std::string>& types, std::vector<SourcePos>& typePos);
 
 // ---- Walls.C ----
-/// Wall particles of `walls { ... }` (d may lack it: no walls).
+/// Wall particles of `walls { ... }` (d may lack it: no walls); each wall counts its particles
+/// in `budget` before it makes them.
 void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& lattice,
-                double defaultDensity, ParticleSetup& s);
+                double defaultDensity, ParticleBudget& budget, ParticleSetup& s);
 
 // ---- InitialStress.C ----
 /// sigma of the soil particles from `initialStress` (zero when absent).

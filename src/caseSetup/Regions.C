@@ -81,6 +81,9 @@ struct Region {
     double gradU[3][3] = {}; ///< OpenFOAM's grad(U): gradU[i][j] = dU_j/dx_i
     Vec3 origin;             ///< where U is the given value
     double spacing = 0;      ///< > 0: a wall region filled at this spacing instead of the lattice's
+    double cells = 0;        ///< cells of its bounding box at `spacing` (the points fillWall tries)
+    SourcePos spacingPos;    ///< of `spacing`, and the region's scope, for messages
+    std::string scope;
 
     /// U + (x - origin) . gradU
     Vec3 velocityAt(const Vec3& x) const {
@@ -237,11 +240,10 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
         g.spacing = positive("spacing");
         Vec3 lo, hi;
         boundsOf(g, lo, hi);
-        double cells = 1;
-        for (int e = 0; e < dim; ++e) cells *= std::max(1.0, std::round((hi[e] - lo[e]) / g.spacing));
-        if (cells > 1e8)
-            r.error("spacing", "spacing " + num(g.spacing) + " m cuts the region into " + num(cells) +
-                                   " cells (at most 1e8): give a larger spacing");
+        g.cells = 1;
+        for (int e = 0; e < dim; ++e) g.cells *= std::max(1.0, std::round((hi[e] - lo[e]) / g.spacing));
+        g.spacingPos = r.keyPos("spacing");
+        g.scope = r.scope();
     }
     if (r.found("fields")) {
         if (g.action == "delete" || g.action == "wall")
@@ -439,7 +441,7 @@ std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key, st
     return out;
 }
 
-RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale) {
+RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale, ParticleBudget& budget) {
     RegionResult res;
     res.keep.assign(c.size(), 1);
     res.material.assign(c.size(), -1);
@@ -468,6 +470,12 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
                                          std::to_string(k) + " (" + types[k] + ")"));
     }
 
+    for (const Region& g : regions) { // count the filled regions' particles before making them
+        if (!(g.spacing > 0)) continue;
+        const std::string msg = budget.add(g.cells, "region " + g.name + ": spacing " + num(g.spacing) +
+                                                        " m cuts its bounding box into " + num(g.cells) + " cells");
+        if (!msg.empty()) failAt(g.spacingPos, "spacing", g.scope, msg);
+    }
     const double eps = 1e-6 * c.dx;
     Vec3 latLo{1e300, 1e300, 1e300}, latHi{-1e300, -1e300, -1e300}; // the lattice's extent
     for (const Vec3& x : c.x)

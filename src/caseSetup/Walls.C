@@ -42,7 +42,7 @@ private:
 } // namespace
 
 void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& lattice, double defaultDensity,
-                ParticleSetup& s) {
+                ParticleBudget& budget, ParticleSetup& s) {
     if (!d.found("walls")) return;
     const Dictionary& walls = d.subDict("walls");
     const double dx = s.dx;
@@ -123,16 +123,18 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
             amin = std::min(amin, a); amax = std::max(amax, a);
             bmin = std::min(bmin, b); bmax = std::max(bmax, b);
         }
-        const long i0 = static_cast<long>(std::ceil(amin / dx - 1e-6)), i1 = static_cast<long>(std::floor(amax / dx + 1e-6));
-        long j0 = 0, j1 = 0;
-        if (dim == 3) {
-            j0 = static_cast<long>(std::ceil(bmin / dx - 1e-6));
-            j1 = static_cast<long>(std::floor(bmax / dx + 1e-6));
-        }
-        const double estimate = double(i1 - i0 + 1) * double(j1 - j0 + 1) * layers;
-        if (estimate > 5e7)
-            w.error("", "wall '" + name + "' would have about " + num(estimate) +
-                            " particles: check min/max (they are in the units of the vertices, scaled by convertToMeters)");
+        // lattice lines i0..i1 (and j0..j1) along the plane: counted before they are made (and cast)
+        const double a0 = std::ceil(amin / dx - 1e-6), a1 = std::floor(amax / dx + 1e-6);
+        const double b0 = dim == 3 ? std::ceil(bmin / dx - 1e-6) : 0, b1 = dim == 3 ? std::floor(bmax / dx + 1e-6) : 0;
+        const double na = std::max(0.0, a1 - a0 + 1), nb = std::max(0.0, b1 - b0 + 1);
+        const std::string msg = budget.add(na * nb * layers, "wall '" + name + "' would have about " +
+                                                                 num(na * nb * layers) + " particles (" + num(na) +
+                                                                 (dim == 3 ? " x " + num(nb) : std::string()) +
+                                                                 " along the plane x " + std::to_string(layers) +
+                                                                 " layers; check min/max)");
+        if (!msg.empty()) w.error("", msg);
+        const long i0 = static_cast<long>(a0), i1 = static_cast<long>(a1);
+        const long j0 = static_cast<long>(b0), j1 = static_cast<long>(b1);
 
         const int id = static_cast<int>(s.wallNames.size());
         s.wallNames.push_back(name);

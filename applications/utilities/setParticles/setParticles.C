@@ -19,6 +19,9 @@ Description
     The time folder is written atomically. An existing start folder is
     replaced, unless later time folders (results) exist beside it: then
     -overwrite is needed. Bad input stops it before anything is written.
+    The particles are counted before they are made: more than maxParticles
+    (a mistyped spacing) is an error naming the file, line and keyword, the
+    count and the memory it would need.
 
 Usage
     setParticles [-case DIR] [-dict FILE] [-mesh] [-overwrite] [-dry-run]
@@ -33,6 +36,9 @@ Usage
     convertToMeters 0.001;     // scales vertices, particleSpacing, regions, walls
     dimension       2;         // 2 (plane strain, x-y, z = 0) or 3
     particleSpacing 2;         // optional when the blocks give divisions
+    maxParticles    5e7;       // optional: the most particles (soil + walls) to make;
+                               // default what this machine's memory holds at 500 bytes
+                               // each (physical memory, or the cgroup's limit), at most 2^31-1
     vertices ( (0 0 0) (200 0 0) (200 100 0) (0 100 0)
                (0 0 1) (200 0 1) (200 100 1) (0 100 1) );
     blocks   ( hex (0 1 2 3 4 5 6 7) column (100 50 1) simpleGrading (1 1 1) );

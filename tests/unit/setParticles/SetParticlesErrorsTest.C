@@ -6,14 +6,6 @@ using namespace sgf::test::setParticles;
 
 namespace {
 
-::testing::AssertionResult mentions(const std::string& msg, std::initializer_list<const char*> parts) {
-    if (msg.empty()) return ::testing::AssertionFailure() << "no error was raised";
-    for (const char* p : parts)
-        if (msg.find(p) == std::string::npos)
-            return ::testing::AssertionFailure() << "message lacks '" << p << "':\n" << msg;
-    return ::testing::AssertionSuccess();
-}
-
 const std::string kVerts2 =
     "vertices ( (0 0 0) (200 0 0) (200 100 0) (0 100 0) (0 0 1) (200 0 1) (200 100 1) (0 100 1) );\n";
 

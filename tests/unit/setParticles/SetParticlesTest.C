@@ -326,7 +326,7 @@ TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action wall w; spacing 0; } );\n"))
                   .find("spacing"), std::string::npos);
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (100 100 0); action wall w; spacing 1e-6; } );\n"))
-                  .find("at most 1e8"), std::string::npos);
+                  .find("cuts its bounding box into 1e+16 cells"), std::string::npos);
 }
 
 TEST(SetParticlesRegions, WallNormalsOfAnInvertedBox) {
