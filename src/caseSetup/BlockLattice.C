@@ -333,6 +333,14 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
     }
     c.dx = dx;
     c.latticeRef = c.x.front();
+    c.domainLo = c.domainHi = maps.front().P[0];
+    for (const BlockMap& m : maps)
+        for (int a = 0; a < (dim == 3 ? 8 : 4); ++a)
+            for (int e = 0; e < 3; ++e) {
+                c.domainLo[e] = std::min(c.domainLo[e], m.P[a][e]);
+                c.domainHi[e] = std::max(c.domainHi[e], m.P[a][e]);
+            }
+    if (dim == 2) c.domainLo.z = c.domainHi.z = 0;
 
     // overlap between blocks: two particles closer than dx/2
     std::vector<std::size_t> start(blocks.size() + 1, 0);

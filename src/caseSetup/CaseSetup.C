@@ -127,8 +127,7 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
         matOf[p] = rr.material[p] >= 0 ? regionMat[rr.material[p]] : c.zone[p] >= 0 ? zoneMat[c.zone[p]] : defaultMat;
         ++used[matOf[p]];
     }
-    for (std::size_t k = 0; k < rr.count.size(); ++k)
-        s.notes.push_back("region " + rr.regionNames[k] + ": " + std::to_string(rr.count[k]) + " particles");
+    s.notes.insert(s.notes.end(), rr.notes.begin(), rr.notes.end());
     if (kept == 0)
         d.error(d.found("regions") ? "regions" : "", "no soil particles are left (" + std::to_string(c.size()) +
                                                          (opt.fromMesh ? " cells" : " lattice points") + (d.found("regions") ? ", all deleted by the regions)" : ")"));

@@ -55,6 +55,7 @@ struct Candidates {
     std::vector<SourcePos> zonePos; ///< where each zone was named (blocks), for messages
     double dx = 0;                ///< particle spacing [m]
     Vec3 latticeRef;              ///< one lattice point (walls line up with it)
+    Vec3 domainLo, domainHi;      ///< bounding box of the blocks' vertices or the mesh's points (2-D: z = 0)
     std::string what;             ///< "block" or "cell" (for messages)
     std::size_t size() const { return x.size(); }
 };
@@ -100,10 +101,13 @@ struct RegionResult {
     std::vector<int> extraWall;
     std::vector<std::string> wallNames;     ///< walls made by regions (action wall <name>), in order
     std::vector<std::string> materialNames; ///< materials named by regions, in order
-    std::vector<long> count;                ///< particles selected per region
-    std::vector<std::string> regionNames;   ///< "0 box", ...
+    /// A line per region: "region 0 (box) delete: 120 particles", or a warning naming the
+    /// region and its line when it selects no particle (it may be meant: not an error).
+    std::vector<std::string> notes;
 };
-/// Regions filled at their own spacing count their cells in `budget` before they are filled.
+/// A region that lies entirely outside the domain (c.domainLo/Hi) is an InputError; one filled at
+/// its own spacing (it makes its own particles) and an inverted one may. Regions filled at their
+/// own spacing count their cells in `budget` before they are filled.
 RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, double scale, ParticleBudget& budget);
 
 /// Sub-dictionaries of a list entry `key ( word { ... } word { ... } )`, each

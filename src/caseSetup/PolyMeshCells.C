@@ -351,6 +351,9 @@ Candidates meshCandidates(const fs::path& caseDir, const Dictionary& d, int dim,
                         " to " + num(vmax) + ": particles of unequal size (masses follow the cells)");
     (void)scale;
     c.latticeRef = c.x.front();
+    c.domainLo = m.lo;
+    c.domainHi = m.hi;
+    if (dim == 2) c.domainLo.z = c.domainHi.z = 0;
     return c;
 }
 

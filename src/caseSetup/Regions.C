@@ -84,6 +84,7 @@ struct Region {
     double cells = 0;        ///< cells of its bounding box at `spacing` (the points fillWall tries)
     SourcePos spacingPos;    ///< of `spacing`, and the region's scope, for messages
     std::string scope;
+    SourcePos pos;           ///< of its type word
 
     /// U + (x - origin) . gradU
     Vec3 velocityAt(const Vec3& x) const {
@@ -144,6 +145,7 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     Region g;
     g.shape = shape;
     g.name = name;
+    g.pos = shapePos;
     if (std::find(kShapes.begin(), kShapes.end(), shape) == kShapes.end()) {
         const std::string best = closestMatch(shape, kShapes);
         failAt(shapePos, "regions", top.scope(),
@@ -294,6 +296,45 @@ void boundsOf(const Region& g, Vec3& lo, Vec3& hi) {
         lo[e] = std::min(g.a[e], g.b[e]) - reach;
         hi[e] = std::max(g.a[e], g.b[e]) + reach;
     }
+}
+
+/// Why region g selects no point of the domain box [dlo, dhi] whatever the lattice ("" when it
+/// may select some): its bounding box misses the box (2-D: in x-y), or a half-space has every
+/// corner of the box behind its plane. Not for an inverted region.
+std::string missesDomain(const Region& g, const Vec3& dlo, const Vec3& dhi, int dim, double eps,
+                         const std::string& domain) {
+    if (g.shape == "halfSpace") {
+        Vec3 p = g.a;
+        if (dim == 2) p.z = 0;
+        double best = -1e300;
+        Vec3 nearest;
+        for (int k = 0; k < (dim == 3 ? 8 : 4); ++k) {
+            const Vec3 x((k & 1) ? dhi.x : dlo.x, (k & 2) ? dhi.y : dlo.y, (k & 4) ? dhi.z : dlo.z);
+            const double s = dot(x - p, g.b);
+            if (s > best) { best = s; nearest = x; }
+        }
+        if (best >= -eps) return "";
+        return "the side of its plane through " + str(p) + " that the normal " + str(g.b) + " points to misses " +
+               domain + " " + str(dlo) + " " + str(dhi) + ": its nearest corner " + str(nearest) + " is " +
+               num(-best) + " m behind the plane";
+    }
+    Vec3 lo, hi;
+    if (g.shape == "polygon") {
+        lo = Vec3{1e300, 1e300, g.zMin};
+        hi = Vec3{-1e300, -1e300, g.zMax};
+        for (const auto& q : g.poly) {
+            lo.x = std::min(lo.x, q.first); hi.x = std::max(hi.x, q.first);
+            lo.y = std::min(lo.y, q.second); hi.y = std::max(hi.y, q.second);
+        }
+    } else {
+        boundsOf(g, lo, hi);
+    }
+    if (dim == 2) lo.z = hi.z = 0;
+    for (int e = 0; e < dim; ++e)
+        if (hi[e] < dlo[e] - eps || lo[e] > dhi[e] + eps)
+            return "its " + std::string(g.shape == "box" ? "box " : "bounding box ") + str(lo) + " " + str(hi) +
+                   " does not meet " + domain + " " + str(dlo) + " " + str(dhi) + " (in " + "xyz"[e] + ")";
+    return "";
 }
 
 /// The surface of region g nearest to the wall particle at x: the unit normal pointing out of the
@@ -477,6 +518,17 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
         if (!msg.empty()) failAt(g.spacingPos, "spacing", g.scope, msg);
     }
     const double eps = 1e-6 * c.dx;
+    const std::string domain = "the bounding box of the " + std::string(c.what == "cell" ? "mesh" : "blocks");
+    for (const Region& g : regions) { // a region that can select nothing is a mistake (a filled one makes its own)
+        if (g.invert || g.spacing > 0) continue;
+        const std::string why = missesDomain(g, c.domainLo, c.domainHi, dim, eps, domain);
+        if (!why.empty())
+            failAt(g.pos, "regions", d.scope(),
+                   "region " + g.name + " (action " + g.action + (g.material.empty() ? "" : " " + g.material) +
+                       ") lies entirely outside the domain: " + why +
+                       ". Check its coordinates (in the units of the vertices, scaled by convertToMeters)" +
+                       (dim == 2 ? "; in 2-D only x and y count" : ""));
+    }
     Vec3 latLo{1e300, 1e300, 1e300}, latHi{-1e300, -1e300, -1e300}; // the lattice's extent
     for (const Vec3& x : c.x)
         for (int e = 0; e < 3; ++e) {
@@ -511,9 +563,16 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
             if (g.hasU) res.U[p] = g.velocityAt(c.x[p]);
         }
         if (g.spacing > 0) n = fillWall(g, regions, dim, wi, latLo, latHi, res);
-        res.count.push_back(n);
-        res.regionNames.push_back(g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material) +
-                                  (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : ""));
+        const std::string name = "region " + g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material) +
+                                 (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : "");
+        const std::string point = c.what == "cell" ? "cell centre" : "lattice point";
+        if (n > 0) res.notes.push_back(name + ": " + std::to_string(n) + " particles");
+        else if (g.spacing > 0)
+            res.notes.push_back("Warning: " + name + " (" + g.pos.str() + ") makes no particle: the centres of its cells " +
+                                "lie outside it or in earlier filled regions");
+        else
+            res.notes.push_back("Warning: " + name + " (" + g.pos.str() + ") selects no particle: no " + point +
+                                " that the regions before it left lies " + (g.invert ? "outside" : "inside") + " it");
     }
     return res;
 }

@@ -21,7 +21,8 @@ Description
     -overwrite is needed. Bad input stops it before anything is written.
     The particles are counted before they are made: more than maxParticles
     (a mistyped spacing) is an error naming the file, line and keyword, the
-    count and the memory it would need.
+    count and the memory it would need. A region entirely outside the blocks
+    is an error; one that selects no particle, a warning among the notes.
 
 Usage
     setParticles [-case DIR] [-dict FILE] [-mesh] [-overwrite] [-dry-run]
