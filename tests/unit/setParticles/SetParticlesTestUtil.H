@@ -4,16 +4,16 @@ Description
     Helpers for the setParticles tests: a self-removing temp case folder,
     building a setup from dictionary text (named system/setParticlesDict so
     messages can be checked), the message of the InputError a dictionary
-    raises, and a check that a message names what it should.
+    raises; mentions() checks that a message names what it should.
 \*---------------------------------------------------------------------------*/
 #include "caseSetup/CaseSetup.H"
 #include "core/dictionary/Dictionary.H"
+#include "Mentions.H"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <string>
 #include <unistd.h>
 
@@ -65,14 +65,7 @@ inline std::string errorOf(const std::string& text, const fs::path& caseDir = fs
     return "";
 }
 
-/// Success when `msg` (an error message) holds every part.
-inline ::testing::AssertionResult mentions(const std::string& msg, std::initializer_list<const char*> parts) {
-    if (msg.empty()) return ::testing::AssertionFailure() << "no error was raised";
-    for (const char* p : parts)
-        if (msg.find(p) == std::string::npos)
-            return ::testing::AssertionFailure() << "message lacks '" << p << "':\n" << msg;
-    return ::testing::AssertionSuccess();
-}
+using sgf::test::mentions; // an error message holds every part (Mentions.H)
 
 /// The 2-D column of the setParticles documentation: 0.2 m x 0.1 m, dx 2 mm.
 inline std::string column2D(const std::string& extra = "", const std::string& blocks = "") {
