@@ -27,6 +27,13 @@ std::string joinNames(const std::vector<std::pair<double, std::string>>& t, std:
     return s;
 }
 
+std::string numText(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
 std::string vecText(const Vec3& v) {
     std::ostringstream s;
     s.precision(6);
@@ -47,7 +54,9 @@ struct PointStencil {
     std::vector<std::size_t> j;
     std::vector<double> w; ///< V_j W(r_j)
     double sumW = 0;
-    long nearest = -1;
+    long nearest = -1;     ///< inside the support
+    long nearestAll = -1;  ///< of all particles, and its squared distance
+    double nearestAll2 = std::numeric_limits<double>::infinity();
 };
 
 struct ProbeState {
@@ -55,6 +64,12 @@ struct ProbeState {
     long id = -1;                   ///< particle probes: origId followed
     bool follow = false;            ///< particle probes: there is a particle to follow
     bool warnedVanished = false;
+    // point probes: the closest a particle came over the selected times
+    double closest2 = std::numeric_limits<double>::infinity();
+    Vec3 closestX;
+    long closestId = -1;
+    std::string closestTime;
+    bool sawParticle = false;       ///< some particle was inside the support at some time
 };
 
 class Runner {
@@ -73,6 +88,9 @@ private:
     const Frame& frame(std::size_t idx);
     void setUp(const Frame& f);
     PointStencil stencil(const Frame& f, std::size_t p) const;
+    double maxDistance(std::size_t p, std::string& why) const;
+    [[noreturn]] void failAtProbe(std::size_t p, const std::string& msg) const;
+    void checkPointProbes();
 
     fs::path caseDir_;
     const Dictionary& dict_;
@@ -167,6 +185,15 @@ void Runner::setUp(const Frame& f) {
                     const double d2 = probeDist2(f.cloud.positions[i], ps.location, dim_);
                     if (d2 < bd) { bd = d2; best = i; }
                 }
+                std::string why;
+                const double limit = maxDistance(p, why);
+                if (limit > 0 && std::sqrt(bd) > limit)
+                    failAtProbe(p, "particle probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
+                                       numText(std::sqrt(bd)) + " m from the nearest particle of cloud " + s_.cloud +
+                                       " at time " + f.name + " (origId " + std::to_string(f.idOf(best)) + " at " +
+                                       vecText(f.cloud.positions[best]) + "), farther than " + why +
+                                       ": it would follow a particle that is not there. Check the location "
+                                       "(metres), or give a larger maxDistance");
                 st.id = f.idOf(best);
                 st.follow = true;
                 note << "particle origId " << st.id << " at " << vecText(f.cloud.positions[best]);
@@ -189,6 +216,7 @@ PointStencil Runner::stencil(const Frame& f, std::size_t p) const {
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < f.cloud.size(); ++j) {
         const double r2 = probeDist2(f.cloud.positions[j], x, dim_);
+        if (r2 < st.nearestAll2) { st.nearestAll2 = r2; st.nearestAll = static_cast<long>(j); }
         if (r2 >= rc2) continue;
         double V = 1;
         if (mass && rho && (*rho)[j] > 0 && (*mass)[j] > 0) V = (*mass)[j] / (*rho)[j];
@@ -200,6 +228,55 @@ PointStencil Runner::stencil(const Frame& f, std::size_t p) const {
         if (r2 < nearest) { nearest = r2; st.nearest = static_cast<long>(j); }
     }
     return st;
+}
+
+double Runner::maxDistance(std::size_t p, std::string& why) const {
+    const ProbeSpec& ps = s_.probes[p];
+    std::ostringstream w;
+    w.precision(6);
+    if (ps.maxDistance > 0) {
+        w << "maxDistance " << ps.maxDistance << " m";
+        why = w.str();
+        return ps.maxDistance;
+    }
+    if (!(spacing_ > 0)) return 0; // unknown spacing: no default
+    double d = 3 * spacing_;
+    w << "maxDistance " << d << " m (3 particle spacings of " << spacing_ << " m";
+    if (ps.type == ProbeSpec::Type::point && state_[p].kernel->cutoff() > d) {
+        d = state_[p].kernel->cutoff();
+        w.str("");
+        w << "maxDistance " << d << " m (the kernel's support, at least 3 particle spacings of " << spacing_ << " m";
+    }
+    w << "; the default)";
+    why = w.str();
+    return d;
+}
+
+void Runner::failAtProbe(std::size_t p, const std::string& msg) const {
+    const ProbeSpec& ps = s_.probes[p];
+    if (ps.key == "probeLocations") dict_.errorAt(dict_.elementPos("probeLocations", p), "probeLocations", msg);
+    dict_.subDict("probes").subDict(ps.key).error("location", msg);
+}
+
+void Runner::checkPointProbes() {
+    for (std::size_t p = 0; p < s_.probes.size(); ++p) {
+        const ProbeSpec& ps = s_.probes[p];
+        const ProbeState& st = state_[p];
+        if (ps.type != ProbeSpec::Type::point) continue;
+        std::string why;
+        const double limit = maxDistance(p, why), closest = std::sqrt(st.closest2);
+        const std::string nearest = numText(closest) + " m (origId " + std::to_string(st.closestId) + " at " +
+                                    vecText(st.closestX) + ", time " + st.closestTime + ")";
+        if (st.closestId >= 0 && limit > 0 && closest > limit)
+            failAtProbe(p, "point probe '" + ps.name + "' at " + vecText(ps.location) + " is farther than " + why +
+                               " from every particle of cloud " + s_.cloud + " at every selected time: the nearest came " +
+                               nearest + "; it would read nan throughout. Check the location (metres), or give a "
+                               "larger maxDistance");
+        if (!st.sawParticle)
+            warn("point probe '" + ps.name + "': no particle came inside its support (" +
+                 numText(st.kernel->cutoff()) + " m) at any selected time: it reads nan throughout" +
+                 (st.closestId >= 0 ? " (the nearest came " + nearest + ")" : std::string()));
+    }
 }
 
 ProbeHistoriesResult Runner::run() {
@@ -244,6 +321,15 @@ ProbeHistoriesResult Runner::run() {
         for (std::size_t p = 0; p < s_.probes.size(); ++p) {
             if (s_.probes[p].type == ProbeSpec::Type::point) {
                 stencils[p] = stencil(cur, p);
+                ProbeState& ps = state_[p];
+                const PointStencil& st = stencils[p];
+                ps.sawParticle = ps.sawParticle || st.sumW > 0;
+                if (st.nearestAll >= 0 && st.nearestAll2 < ps.closest2) {
+                    ps.closest2 = st.nearestAll2;
+                    ps.closestX = cur.cloud.positions[st.nearestAll];
+                    ps.closestId = cur.idOf(static_cast<std::size_t>(st.nearestAll));
+                    ps.closestTime = cur.name;
+                }
                 continue;
             }
             ProbeState& ps = state_[p];
@@ -285,6 +371,7 @@ ProbeHistoriesResult Runner::run() {
             it = it->first < idx ? cache_.erase(it) : std::next(it);
     }
 
+    checkPointProbes();
     if (opt_.write) {
         const int prec = s_.writePrecision > 0 ? s_.writePrecision : casePrecision(caseDir_);
         r_.outputDir = caseDir_ / "postProcessing" / "probeHistories" / r_.timeNames.front();

@@ -18,11 +18,25 @@ Description
         particle  the particle nearest `location` at the first selected time
                   (or the one with `origId N`), then followed by its origId;
                   a followed particle that vanished gives nan (warned once).
+                  A location farther than maxDistance from every particle is
+                  an error: it would follow a particle that is not there.
         point     a fixed point; Shepard-normalised kernel interpolation
                   sum_j f_j V_j W(|x - x_j|, h) / sum_j V_j W, V_j = mass/rho
                   (1 without those fields), h = smoothingLengthRatio *
-                  particleSpacing; nan when no particle lies inside the support.
-                  Label fields take the nearest particle inside the support.
+                  particleSpacing; nan when no particle lies inside the support
+                  (a point the soil reaches later). A point that no particle comes
+                  within maxDistance of at any selected time is an error (it would
+                  read nan throughout); one that no particle comes inside the
+                  support of, a warning. Label fields take the nearest particle
+                  inside the support.
+    maxDistance (metres): by default 3 particle spacings, for a point probe at
+    least its kernel's support (2 h). On the lattice every point inside the
+    soil or on its surface lies within sqrt(dim)/2 spacings of a particle, and
+    beyond the support (2.4 spacings at the default h) no particle is seen, so
+    3 spacings leave room for a surface that has moved and catch a location in
+    the wrong units or far off. No check where the spacing is unknown (no
+    cloudProperties and no particleSpacing) unless maxDistance is given.
+    Errors name the file, line, probe, the distance and the nearest particle.
     In 2-D clouds (cloudProperties `dimension 2`) distances ignore z.
 
     Fields: any written field (label, scalar, vector, symmTensor, positions);
@@ -42,7 +56,7 @@ Usage (system/probeHistoriesDict)
     probes
     {
         crest { type particle; location (0.1 0.2 0); }
-        toe   { type point;    location (0.3 0 0); smoothingLengthRatio 1.5; }
+        toe   { type point;    location (0.3 0 0); smoothingLengthRatio 1.5; maxDistance 0.1; }
         tag   { type particle; origId 42; }
     }
     // or, OpenFOAM-style:  probeLocations ((0.1 0.2 0) (0.3 0 0)); mode point;
@@ -54,6 +68,7 @@ Usage (system/probeHistoriesDict)
     | probeLocations       | list of points (instead of probes)       | -                   |
     | mode                 | particle or point, for probeLocations    | point               |
     | smoothingLengthRatio | h / particleSpacing for point probes     | 1.2                 |
+    | maxDistance          | farthest from a particle [m]; per probe too | 3 dx (point: >= 2 h)|
     | kernel               | { type cubicSpline; } or wendlandC2      | cubicSpline         |
     | particleSpacing      | overrides cloudProperties' spacing       | from cloudProperties|
     | writePrecision       | significant digits written               | controlDict's, or 6 |
@@ -77,6 +92,7 @@ struct ProbeSpec {
     bool byId = false;          ///< particle probe given by `origId`
     long origId = -1;
     double smoothingLengthRatio = 1.2;
+    double maxDistance = 0;     ///< [m] farthest from the nearest particle; 0: the default
     std::string key;            ///< keyword of the probe in `probes` (for messages)
 };
 

@@ -8,7 +8,7 @@ namespace sgf {
 
 namespace {
 
-double positiveRatio(const Dictionary& d, const std::string& key, double deflt) {
+double positiveNumber(const Dictionary& d, const std::string& key, double deflt) {
     const double r = d.getOrDefault<double>(key, deflt);
     if (!(r > 0)) d.error(key, "expected a positive number, found " + std::to_string(r));
     return r;
@@ -23,7 +23,7 @@ ProbeSpec::Type probeType(const Dictionary& d, const std::string& key) {
 
 ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
     d.checkKeywords({"fields", "cloud", "probes", "probeLocations", "mode", "smoothingLengthRatio",
-                     "kernel", "particleSpacing", "writePrecision"});
+                     "maxDistance", "kernel", "particleSpacing", "writePrecision"});
     ProbeHistoriesSettings s;
     s.cloud = d.getOrDefault<std::string>("cloud", "soil");
 
@@ -40,7 +40,8 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
     } else if (d.found("kernel")) {
         s.kernel = d.getWord("kernel", Kernel::Registry::names());
     }
-    const double ratio = positiveRatio(d, "smoothingLengthRatio", 1.2);
+    const double ratio = positiveNumber(d, "smoothingLengthRatio", 1.2);
+    const double maxDistance = d.found("maxDistance") ? positiveNumber(d, "maxDistance", 1) : 0;
     if (d.found("particleSpacing")) {
         s.particleSpacing = d.get<double>("particleSpacing");
         if (!(s.particleSpacing > 0)) d.error("particleSpacing", "expected a positive spacing");
@@ -70,6 +71,7 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
             p.type = type;
             p.location = locs[i];
             p.smoothingLengthRatio = ratio;
+            p.maxDistance = maxDistance;
             s.probes.push_back(p);
         }
         return s;
@@ -86,10 +88,11 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
         ProbeSpec p;
         p.name = name;
         p.key = name;
+        p.maxDistance = q.found("maxDistance") ? positiveNumber(q, "maxDistance", 1) : maxDistance;
         if (!q.found("type")) q.error("", "probe '" + name + "' needs 'type particle;' or 'type point;'");
         p.type = probeType(q, "type");
         if (p.type == ProbeSpec::Type::particle) {
-            q.checkKeywords({"type", "location", "origId"});
+            q.checkKeywords({"type", "location", "origId", "maxDistance"});
             if (q.found("origId") == q.found("location"))
                 q.error(q.found("origId") ? "origId" : "",
                         "a particle probe needs exactly one of 'location (x y z);' (nearest particle) or "
@@ -101,10 +104,10 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
                 p.location = q.get<Vec3>("location");
             }
         } else {
-            q.checkKeywords({"type", "location", "smoothingLengthRatio"});
+            q.checkKeywords({"type", "location", "smoothingLengthRatio", "maxDistance"});
             if (!q.found("location")) q.error("", "point probe '" + name + "' needs 'location (x y z);'");
             p.location = q.get<Vec3>("location");
-            p.smoothingLengthRatio = positiveRatio(q, "smoothingLengthRatio", ratio);
+            p.smoothingLengthRatio = positiveNumber(q, "smoothingLengthRatio", ratio);
         }
         s.probes.push_back(p);
     }

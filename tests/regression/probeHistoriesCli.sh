@@ -53,7 +53,8 @@ check_layout "$out/epsilonP" 1 5 0
 check_layout "$out/sigma_xy" 1 5 0
 grep -q '^# Probe 0 (0.0201 0 0)  # crest: particle origId 2' "$out/U" || fail "crest probe line: $(head -n1 "$out/U")"
 
-# values: U = (1 2 0) everywhere, nan away from the particles; epsilonP = 0.001 i + t
+# values: U = (1 2 0) everywhere, nan beyond the support (a warning says so); epsilonP = 0.001 i + t
+grep -q "^Warning: point probe 'away': no particle came inside its support" "$work/log.all" || fail "no warning of the nan probe"
 awk 'NR > 5 { if ($2 != "(1" || $3 != "2" || $4 != "0)" || $5 != "(1" || $8 != "(nan" || $10 != "nan)") { print "U row: " $0; bad = 1 } }
      END { exit bad }' "$out/U" || fail "U values"
 awk 'NR > 5 { if ($2 != "(0" || $3 != "0" || $4 != "0)" || $5 != "(0") { print "acceleration row: " $0; bad = 1 } }
@@ -81,6 +82,9 @@ expect_error "badFieldDict:1: keyword 'fields'" -dict system/badFieldDict
 expect_error "unknown field 'nothing'" -dict system/badFieldDict
 expect_error "displacement" -dict system/badFieldDict
 expect_error "badTypeDict:4: keyword 'type'" -dict system/badTypeDict
+expect_error "farDict:4: keyword 'location' in 'probes/far'" -dict system/farDict
+expect_error "particle probe 'far' at (1000 0 0) is 999.98 m from the nearest particle of cloud soil at time 0 (origId 2 at (0.02 0 0))" -dict system/farDict
+expect_error "farther than maxDistance 0.03 m (3 particle spacings of 0.01 m" -dict system/farDict
 expect_error "no time selected" -time 9
 expect_error "unknown option '-bogus'" -bogus
 

@@ -8,6 +8,8 @@ Description
     OpenFOAM's probes function object:
         postProcessing/probeHistories/<firstTime>/<field>
     Settings in system/probeHistoriesDict (see src/postProcessing/ProbeHistories.H).
+    A probe farther than maxDistance (default 3 particle spacings) from every
+    particle is an error naming the file, line, probe and nearest particle.
 
 Usage
     probeHistories [-case DIR] [-time RANGE] [-latestTime] [-dict FILE]

@@ -128,6 +128,22 @@ SourcePos Dictionary::keyPos(const std::string& key) const {
     return e ? e->pos : pos_;
 }
 
+SourcePos Dictionary::elementPos(const std::string& key, std::size_t k) const {
+    const Entry* e = findEntry(key);
+    if (!e || e->dict) return keyPos(key);
+    const TokenList& t = e->tokens;
+    std::size_t i = !t.empty() && t[0].isNumber() ? 1 : 0; // N( ... )
+    if (i >= t.size() || !t[i].isPunct('(')) return e->pos;
+    std::size_t n = 0;
+    for (int depth = 0; i < t.size(); ++i) {
+        if (depth == 1 && !t[i].isPunct(')') && n++ == k) return t[i].pos; // an element starts
+        if (t[i].isPunct('(')) ++depth;
+        else if (t[i].isPunct(')')) --depth;
+        if (depth == 0) break;
+    }
+    return e->pos;
+}
+
 std::string Dictionary::getWord(const std::string& key, const std::vector<std::string>& choices) const {
     const std::string w = get<std::string>(key);
     if (std::find(choices.begin(), choices.end(), w) != choices.end()) return w;
@@ -165,6 +181,10 @@ void Dictionary::error(const std::string& key, const std::string& msg) const {
         throw InputError(pos_.str() + ": " + (scope_.empty() ? "" : "dictionary '" + scope_ + "': ") + msg);
     }
     throwAt(keyPos(key), *this, key, msg);
+}
+
+void Dictionary::errorAt(const SourcePos& pos, const std::string& key, const std::string& msg) const {
+    throwAt(pos, *this, key, msg);
 }
 
 // ---- building and writing ----

@@ -86,6 +86,9 @@ public:
     const TokenList& stream(const std::string& key) const;
     /// Position of a keyword (for messages).
     SourcePos keyPos(const std::string& key) const;
+    /// Position of element k (from 0) of the list entry `key` (its first token; after an optional
+    /// count), or of the keyword when the list has no element k. For messages about one element.
+    SourcePos elementPos(const std::string& key, std::size_t k) const;
 
     /// Typed access. Supported T: double, int, long, bool, std::string, Vec3, SymmTensor,
     /// std::vector<double|int|long|std::string|Vec3>. A scalar may be dimensioned.
@@ -106,6 +109,8 @@ public:
 
     /// Throw an InputError located at `key` (or at the dictionary if key is empty).
     [[noreturn]] void error(const std::string& key, const std::string& msg) const;
+    /// Throw an InputError about `key` located at `pos` (e.g. elementPos(key, k)).
+    [[noreturn]] void errorAt(const SourcePos& pos, const std::string& key, const std::string& msg) const;
 
     // ---- building and writing (for output files and tests) ----
     void set(const std::string& key, const std::string& valueText); ///< value parsed as tokens

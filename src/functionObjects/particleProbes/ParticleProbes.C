@@ -7,6 +7,15 @@ Description
     its id. Use it where the written times are too sparse: a vibration period,
     an acceleration record.
 
+    A location farther than maxDistance from every soil particle at the start
+    (of a restart too) is an error naming the file, line, probe, the distance
+    and the nearest particle: it would follow a particle that is not there.
+    Default 3 particle spacings: on the lattice any point inside the soil or
+    on its surface lies within sqrt(dim)/2 spacings of a particle, and the
+    kernel sees nothing beyond 2 h (2.4 spacings at h = 1.2 dx), so 3 spacings
+    leave room for a probe just off the surface and catch a location in the
+    wrong units. In 2-D distances are in x-y.
+
 Usage
     top
     {
@@ -25,11 +34,14 @@ Usage
     | keyword        | meaning                                        | default |
     | fields         | fields to record                               | -       |
     | probeLocations | points; the nearest soil particle is followed | -       |
+    | maxDistance    | farthest a location may be from it [m]        | 3 dx    |
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
 
+#include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace sgf {
 
@@ -38,16 +50,32 @@ public:
     ParticleProbes(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
         auto keys = commonKeywords();
-        keys.insert(keys.end(), {"fields", "probeLocations"});
+        keys.insert(keys.end(), {"fields", "probeLocations", "maxDistance"});
         d.checkKeywords(keys);
         const auto& f = ctx.cloud->fields();
         const auto locations = d.get<std::vector<Vec3>>("probeLocations");
         if (locations.empty()) d.error("probeLocations", "expected at least one point");
         if (f.nSoil == 0) d.error("", "the cloud has no soil particles to probe");
-        for (const Vec3& x : locations) {
+        const double dx = ctx.cloud->geometry().spacing;
+        const double maxDistance = d.getOrDefault<double>("maxDistance", 3 * dx);
+        if (!(maxDistance > 0)) d.error("maxDistance", "expected a positive distance [m]");
+        const std::string limit = "maxDistance " + text(maxDistance) + " m" +
+                                  (d.found("maxDistance") ? "" : " (3 particle spacings of " + text(dx) + " m; the default)");
+        const int dim = ctx.cloud->dim();
+        auto dist2 = [dim](const Vec3& a, const Vec3& b) { Vec3 r = a - b; if (dim == 2) r.z = 0; return mag2(r); };
+        for (std::size_t k = 0; k < locations.size(); ++k) {
+            const Vec3& x = locations[k];
             std::size_t best = 0;
             for (std::size_t i = 1; i < f.nSoil; ++i)
-                if (mag2(f.x[i] - x) < mag2(f.x[best] - x)) best = i;
+                if (dist2(f.x[i], x) < dist2(f.x[best], x)) best = i;
+            const double r = std::sqrt(dist2(f.x[best], x));
+            if (r > maxDistance)
+                d.errorAt(d.elementPos("probeLocations", k), "probeLocations",
+                          "probe " + std::to_string(k) + " at " + text(x) + " is " + text(r) +
+                              " m from the nearest soil particle (origId " + std::to_string(f.origId[best]) + " at " +
+                              text(f.x[best]) + "), farther than " + limit +
+                              ": it would follow a particle that is not there. Check the location (metres), "
+                              "or give a larger maxDistance");
             index_.push_back(best);
             id_.push_back(f.origId[best]);
         }
@@ -105,6 +133,13 @@ public:
     }
 
 private:
+    static std::string text(double v) {
+        std::ostringstream s;
+        s.precision(6);
+        s << v;
+        return s.str();
+    }
+    static std::string text(const Vec3& v) { return "(" + text(v.x) + " " + text(v.y) + " " + text(v.z) + ")"; }
     static void vec(std::ostream& o, const Vec3& v) { o << '(' << v.x << ' ' << v.y << ' ' << v.z << ')'; }
     static void ten(std::ostream& o, const SymmTensor& t) {
         o << '(' << t.xx << ' ' << t.xy << ' ' << t.xz << ' ' << t.yy << ' ' << t.yz << ' ' << t.zz << ')';

@@ -172,9 +172,10 @@ probes
 {
     crest { type particle; location (0.0201 0 0); }
     toe   { type point; location (0.01 0 0); }
-    away  { type point; location (5 5 0); }
+    away  { type point; location (0.02 0.027 0); }  // beyond the support, within maxDistance: nan
 }
 )");
     writeText(d / "system" / "badFieldDict", "fields (U nothing);\nprobeLocations ((0 0 0));\n");
     writeText(d / "system" / "badTypeDict", "fields (U);\nprobes\n{\n    a { type sensor; location (0 0 0); }\n}\n");
+    writeText(d / "system" / "farDict", "fields (U);\nprobes\n{\n    far { type particle; location (1000 0 0); }\n}\n");
 }

@@ -212,13 +212,15 @@ TEST(ProbeHistoriesPoint, LinearFieldOnSymmetricLattice) {
         const double mid = (n / 2) * dx;
         const Vec3 node{mid, mid, dim == 3 ? mid : 0.0};
         const Vec3 centre{mid + dx / 2, mid + dx / 2, dim == 3 ? mid + dx / 2 : 0.0};
+        // beyond the support (2.4 dx) of the lattice's last column, within maxDistance (3 dx): nan
+        const Vec3 outside{(n - 1) * dx + 2.7 * dx, mid, dim == 3 ? mid : 0.0};
         std::ostringstream d;
         d.precision(17);
         d << "fields (epsilonP U sigma p U_y material);\nprobes\n{\n"
           << "    node   { type point; location (" << node.x << ' ' << node.y << ' ' << node.z << "); }\n"
           << "    centre { type point; location (" << centre.x << ' ' << centre.y << ' ' << centre.z
           << "); smoothingLengthRatio 1.5; }\n"
-          << "    outside { type point; location (1 1 0); }\n}\n";
+          << "    outside { type point; location (" << outside.x << ' ' << outside.y << ' ' << outside.z << "); }\n}\n";
         const auto r = run(c.path(), d.str());
         const auto& e = historyOf(r, "epsilonP");
         for (int k = 0; k < 2; ++k) {
@@ -243,13 +245,17 @@ TEST(ProbeHistoriesPoint, LinearFieldOnSymmetricLattice) {
             EXPECT_TRUE(std::isnan(historyOf(r, "U").values[k][2][1]));
         }
         EXPECT_NE(readText(r.outputDir / "U").find("(nan nan nan)"), std::string::npos);
+        ASSERT_EQ(r.warnings.size(), 1u);
+        EXPECT_NE(r.warnings[0].find("point probe 'outside': no particle came inside its support"), std::string::npos)
+            << r.warnings[0];
     }
 }
 
 TEST(ProbeHistoriesTime, SelectionAndLatestTime) {
     TempCase c("select");
     writeCase(c.path(), tenths(6), accelerating, Format::ascii);
-    const std::string dict = "fields (U acceleration); probes { a { type particle; location (0 0 0); } }";
+    // by origId: a location would be looked for at the first selected time, where the particles have moved
+    const std::string dict = "fields (U acceleration); probes { a { type particle; origId 0; } }";
     const auto all = run(c.path(), dict);
     const auto part = run(c.path(), dict, "0.1:0.3");
     EXPECT_EQ(part.timeNames, (std::vector<std::string>{"0.1", "0.2", "0.3"}));
