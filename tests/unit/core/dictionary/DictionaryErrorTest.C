@@ -171,6 +171,19 @@ TEST(DictionaryErrors, ErrorMethodLocatesTheKeyword) {
     EXPECT_EQ(inputErrorOf([&] { soil.error("E", "is required"); }), "cp:1: keyword 'E' in 'soil': is required");
 }
 
+TEST(DictionaryErrors, ErrorAtOneElementOfAList) {
+    const auto d = Dictionary::fromString("points 3\n(\n    (0 0 0)\n    (1 0 0) (2 0\n 0)\n);\n"
+                                          "n (1\n 2);\nsoil { x 1; }\n", "pd");
+    EXPECT_EQ(d.elementPos("points", 0).line, 3);
+    EXPECT_EQ(d.elementPos("points", 1).line, 4);
+    EXPECT_EQ(d.elementPos("points", 2).line, 4); // where the element starts
+    EXPECT_EQ(d.elementPos("points", 3).line, 1); // no such element: the keyword
+    EXPECT_EQ(d.elementPos("n", 1).line, 8);
+    EXPECT_EQ(d.elementPos("soil", 0).line, 9);   // not a list
+    EXPECT_EQ(inputErrorOf([&] { d.errorAt(d.elementPos("points", 1), "points", "far off"); }),
+              "pd:4: keyword 'points': far off");
+}
+
 TEST(DictionaryErrors, MissingFile) {
     EXPECT_HAS(inputErrorOf([] { Dictionary::fromFile("/nonexistent/dir/file"); }),
                "/nonexistent/dir/file: cannot open dictionary file");
