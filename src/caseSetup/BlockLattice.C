@@ -1,5 +1,6 @@
 // The particle lattice of blockMesh-style hex blocks: parsing `blocks`, checking
-// orientation and spacing, one particle per block cell, overlap between blocks.
+// orientation and spacing, counting the cells against the budget, one particle per block
+// cell, overlap between blocks, the domain (the blocks' bounding box).
 #include "caseSetup/CaseSetupDetail.H"
 
 #include <algorithm>

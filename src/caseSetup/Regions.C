@@ -1,5 +1,6 @@
 // Regions (as setFields' regions): shapes that delete particles, give them another
-// material or an initial velocity. Also the list-of-dictionaries reader they use.
+// material or an initial velocity, or make them wall particles; a region outside the domain
+// is an error, one that selects nothing a warning. Also the list-of-dictionaries reader they use.
 #include "caseSetup/CaseSetupDetail.H"
 
 #include <algorithm>
