@@ -3,11 +3,12 @@
 Description
     Helpers for the setParticles tests: a self-removing temp case folder,
     building a setup from dictionary text (named system/setParticlesDict so
-    messages can be checked), and the message of the InputError a dictionary
-    raises.
+    messages can be checked), the message of the InputError a dictionary
+    raises; mentions() checks that a message names what it should.
 \*---------------------------------------------------------------------------*/
 #include "caseSetup/CaseSetup.H"
 #include "core/dictionary/Dictionary.H"
+#include "Mentions.H"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,8 @@ inline std::string errorOf(const std::string& text, const fs::path& caseDir = fs
     }
     return "";
 }
+
+using sgf::test::mentions; // an error message holds every part (Mentions.H)
 
 /// The 2-D column of the setParticles documentation: 0.2 m x 0.1 m, dx 2 mm.
 inline std::string column2D(const std::string& extra = "", const std::string& blocks = "") {
