@@ -48,7 +48,10 @@ void SphCloud::measureStartScales() {
     }
     const double fall = (hi > lo ? hi - lo : 0.0) + geom_.spacing;
     speedScale2_ = v2 + 2 * g * fall;
-    energyScale_ = kinetic + elasticEnergy() - work;
+    double mc2 = 0;
+    for (std::size_t i = 0; i < f_.nSoil; ++i) mc2 += f_.m[i] * soundSpeed_[f_.material[i]] * soundSpeed_[f_.material[i]];
+    energyFloor_ = 1e-12 * mc2; // the kinetic energy of waves of strain 1e-6: round-off of a soil at rest
+    energyScale_ = kinetic + elasticEnergy() - work - surfaceLoads_.work(f_);
 }
 
 double SphCloud::fastestWall() {
@@ -62,10 +65,14 @@ double SphCloud::speedBound() {
     return bound > 0 ? bound : 1e300; // at rest and weightless, with walls at rest: no bound
 }
 
-double SphCloud::kineticEnergyBound(double gravityWork, bool updateWalls) {
+double SphCloud::kineticEnergyBound(double gravityWork, bool update) {
     measureStartScales();
-    const double uw = updateWalls ? fastestWall() : wallSpeedMax_;
-    return 2 * std::max(energyScale_ + gravityWork, 0.0) + 50 * soilMass_ * uw * uw;
+    if (update) { // (the walls and the surface loads, only when the cheap bound is passed)
+        fastestWall();
+        surfaceWork_ = surfaceLoads_.work(f_);
+    }
+    const double uw = wallSpeedMax_;
+    return 2 * std::max(energyScale_ + gravityWork + surfaceWork_, 0.0) + 50 * soilMass_ * uw * uw + energyFloor_;
 }
 
 std::string SphCloud::describeWorstParticle() const {

@@ -89,12 +89,14 @@ public:
     /// gravity (plus a spacing) and Uw the fastest wall particle so far: ten times the speed that the start's
     /// kinetic energy, a fall from the top of the domain to its bottom and the walls' motion can give.
     double speedBound();
-    /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + W - W0) + 50 M Uw^2,
-    /// with K0, E0 and W0 the start's kinetic energy, elastic energy and gravity work, W the
-    /// gravity work now (Health::gravityWork) and M the soil's mass: twice what the energy
-    /// balance allows the soil (K <= K0 + E0 + W - W0, less what it dissipates), plus a hundred
-    /// times the kinetic energy of the soil moving with the fastest wall (walls do work too).
-    double kineticEnergyBound(double gravityWork, bool updateWalls);
+    /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + W - W0) + 50 M Uw^2
+    /// + 1e-12 sum m c^2, with K0, E0 and W0 the start's kinetic energy, elastic energy and work
+    /// of gravity and surface loads, W that work now (gravity: Health::gravityWork; the
+    /// surface loads' is brought up to date with the fastest wall when `update`) and M the soil's
+    /// mass: twice what the energy balance allows the soil (K <= K0 + E0 + W - W0, less what it
+    /// dissipates), plus a hundred times the kinetic energy of the soil moving with the fastest
+    /// wall (walls do work too), plus the energy of round-off (waves of strain 1e-6).
+    double kineticEnergyBound(double gravityWork, bool update);
     /// The particle that trips a guard, as a sentence: the first with a non-finite or
     /// non-positive field, else the fastest ("particle 12 (origId 40) at (x y z): |U| = ...").
     std::string describeWorstParticle() const;
@@ -282,7 +284,7 @@ private:
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
     double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)
-    double soilMass_ = 0;
+    double soilMass_ = 0, energyFloor_ = 0, surfaceWork_ = 0;
     void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
     double fastestWall();      ///< wallSpeedMax_, brought up to date
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound

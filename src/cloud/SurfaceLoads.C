@@ -43,4 +43,10 @@ void SurfaceLoads::addTo(ParticleFields& f) const {
     }
 }
 
+double SurfaceLoads::work(const ParticleFields& f) const {
+    double w = 0;
+    for (std::size_t k = 0; k < particle_.size(); ++k) w += dot(force_[k], f.x[particle_[k]] - f.x0[particle_[k]]);
+    return w;
+}
+
 } // namespace sgf

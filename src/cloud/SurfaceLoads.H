@@ -36,6 +36,8 @@ public:
     bool empty() const { return particle_.empty(); }
     /// dv/dt += F/m of the loaded particles.
     void addTo(ParticleFields& f) const;
+    /// Work the loads have done since the particles were made: sum F . (x - x0) [J].
+    double work(const ParticleFields& f) const;
     /// One line per load for the banner.
     std::vector<std::string> describe() const { return notes_; }
 

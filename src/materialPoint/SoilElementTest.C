@@ -91,6 +91,12 @@ ElementTestResult runSoilElementTest(const Dictionary& dict, std::ostream* log) 
     for (double a : amps) if (!(a > 0)) t.error("amplitudes", "amplitudes must be > 0");
     if (cycles < 1) t.error("cycles", "expected at least one cycle");
     if (perCycle < 4 || perCycle % 4) t.error("stepsPerCycle", "expected a positive multiple of 4");
+    // every point of every loop is kept (stressStrain.dat): refuse what would not fit
+    const double points = static_cast<double>(amps.size()) * (perCycle / 4 + static_cast<double>(cycles) * perCycle);
+    if (points > 1e7)
+        t.error("cycles", "amplitudes x cycles x stepsPerCycle make " + std::to_string(static_cast<long long>(points)) +
+                              " points of the stress-strain curves, more than 1e7 (each is kept and written): "
+                              "fewer cycles or stepsPerCycle");
     const int quarter = perCycle / 4;
     for (double ga : amps) {
         Specimen sp(*model, s0); // a fresh specimen per amplitude

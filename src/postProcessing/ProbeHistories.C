@@ -3,9 +3,13 @@
 
 #include "core/args/ArgList.H"
 #include "core/error/Error.H"
+#include "io/FoamCloudIO.H"
+#include "io/Hdf5CloudIO.H"
 #include "submodels/kernels/Kernel.H"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <ostream>
@@ -102,6 +106,9 @@ private:
     std::map<std::size_t, std::unique_ptr<Frame>> cache_;
     std::vector<FieldSpec> specs_;
     std::vector<ProbeState> state_;
+    Vec3 domainLo_{1e300, 1e300, 1e300}, domainHi_{-1e300, -1e300, -1e300}; ///< soil and walls at the first time
+    void measureDomain(const Frame& first);
+    double distanceToDomain(const Vec3& x) const;
     std::vector<bool> warnedMissing_;
     double spacing_ = 0;
     int dim_ = 0;
@@ -258,6 +265,32 @@ void Runner::failAtProbe(std::size_t p, const std::string& msg) const {
     dict_.subDict("probes").subDict(ps.key).error("location", msg);
 }
 
+void Runner::measureDomain(const Frame& first) {
+    auto add = [&](const std::vector<Vec3>& xs) {
+        for (const Vec3& x : xs)
+            for (int d = 0; d < 3; ++d) {
+                domainLo_[d] = std::min(domainLo_[d], x[d]);
+                domainHi_[d] = std::max(domainHi_[d], x[d]);
+            }
+    };
+    add(first.cloud.positions);
+    const fs::path dir = caseDir_ / first.name;
+    try { // the walls bound where the soil can go (a point probe beyond the soil may be reached later)
+        if (fs::exists(dir / "lagrangian" / "walls" / "positions")) add(readFoamCloud(dir, "walls").positions);
+        else if (!h5_.empty()) add(hdf5ReadCloud(h5_, first.name, "walls").positions);
+    } catch (const std::exception&) { // no walls: the soil's box
+    }
+}
+
+double Runner::distanceToDomain(const Vec3& x) const {
+    double d2 = 0;
+    for (int d = 0; d < 3; ++d) {
+        const double out = std::max({domainLo_[d] - x[d], x[d] - domainHi_[d], 0.0});
+        d2 += out * out;
+    }
+    return std::sqrt(d2);
+}
+
 void Runner::checkPointProbes() {
     for (std::size_t p = 0; p < s_.probes.size(); ++p) {
         const ProbeSpec& ps = s_.probes[p];
@@ -267,10 +300,14 @@ void Runner::checkPointProbes() {
         const double limit = maxDistance(p, why), closest = std::sqrt(st.closest2);
         const std::string nearest = numText(closest) + " m (origId " + std::to_string(st.closestId) + " at " +
                                     vecText(st.closestX) + ", time " + st.closestTime + ")";
-        if (st.closestId >= 0 && limit > 0 && closest > limit)
-            failAtProbe(p, "point probe '" + ps.name + "' at " + vecText(ps.location) + " is farther than " + why +
-                               " from every particle of cloud " + s_.cloud + " at every selected time: the nearest came " +
-                               nearest + "; it would read nan throughout. Check the location (metres), or give a "
+        // beyond the domain (the soil and the walls at the first time): no particle can get there
+        if (st.closestId >= 0 && limit > 0 && closest > limit && distanceToDomain(ps.location) > limit)
+            failAtProbe(p, "point probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
+                               numText(distanceToDomain(ps.location)) + " m outside the domain (the box of the soil and "
+                               "walls at the first time), farther than " + why +
+                               ", and farther from every particle of cloud " + s_.cloud +
+                               " at every selected time: the nearest came " + nearest +
+                               "; it would read nan throughout. Check the location (metres), or give a "
                                "larger maxDistance");
         if (!st.sawParticle)
             warn("point probe '" + ps.name + "': no particle came inside its support (" +
@@ -306,6 +343,7 @@ ProbeHistoriesResult Runner::run() {
         const Frame& cur = frame(idx);
         if (k == 0) {
             setUp(cur);
+            measureDomain(cur);
             for (const auto& sp : specs_) needNeighbours = needNeighbours || sp.source == Source::acceleration;
         }
         const Frame* prev = needNeighbours && idx > 0 ? &frame(idx - 1) : nullptr;

@@ -32,6 +32,7 @@ latest() { ls "$1" | grep -E '^[0-9.e+-]+$' | sort -g | tail -1; }
 c=$(fresh fixedStep); setup "$c"
 setEntry "$c/system/controlDict" adjustTimeStep no
 setEntry "$c/system/controlDict" deltaT 6e-4
+setEntry "$c/system/controlDict" writeInterval 0.004
 expectFailure "$c" "the run has diverged" "particle " "This state is not written: the latest time folder"
 t=$(latest "$c")
 grep -qF "the latest time folder, $t, is the last good state" "$c/log.sphGeoFoam" || { echo "log does not name $t"; exit 1; }
@@ -52,7 +53,7 @@ c=$(fresh tinyCourant); setup "$c"; setEntry "$c/system/controlDict" maxCo 1e-30
 expectFailure "$c" "is below minDeltaT" "Courant limit" "wave speed c = "
 c=$(fresh stiff); setup "$c"; sed -i 's/^\( *K  *\)0.7e6;/\11e300;/' "$c/constant/cloudProperties"
 expectFailure "$c" "is below minDeltaT" "wave speed c = 2.469e+148 m/s"
-c=$(fresh heavy); setup "$c"; sed -i 's/^gravity .*/gravity (0 -1e12 0);/' "$c/constant/cloudProperties"
+c=$(fresh heavy); setup "$c"; sed -i "s/^gravity .*/gravity (0 -1e16 0);/" "$c/constant/cloudProperties"
 expectFailure "$c" "is below minDeltaT" "force limit" "|dU/dt|"
 
 # 3. a full disk under a function object's file: stopped, the file named

@@ -2,6 +2,7 @@
 #include "core/dictionary/DictionaryDetail.H"
 
 #include <climits>
+#include <stdexcept>
 #include <cmath>
 #include <type_traits>
 
@@ -49,9 +50,13 @@ public:
         if (i + 1 != t_.size() || !t_[i].isNumber()) fail("an integer");
         const Token& x = t_[i];
         if (!x.integer) failAt(i, "an integer");
-        if (x.number < static_cast<double>(lo) || x.number > static_cast<double>(hi))
-            failAt(i, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-        return std::stol(x.text);
+        const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (x.number < static_cast<double>(lo) || x.number > static_cast<double>(hi)) failAt(i, range);
+        try { // (LONG_MAX + 1 rounds to the double of LONG_MAX: the text decides)
+            return std::stol(x.text);
+        } catch (const std::out_of_range&) {
+            failAt(i, range);
+        }
     }
 
     bool boolean() const {
@@ -108,6 +113,7 @@ public:
         if (t_.empty()) fail(expected);
         if (t_[0].isNumber() && t_.size() > 1 && (t_[1].isPunct('(') || t_[1].isPunct('{'))) {
             if (!t_[0].integer || t_[0].number < 0) failAt(0, "a list size (an integer >= 0)");
+            if (t_[0].number > 1e9) failAt(0, "a list size of at most 1e9");
             n = std::stol(t_[0].text);
             i = 1;
         }

@@ -172,6 +172,12 @@ void Time::checkSteps() const {
                                                 numberText((endTime_ - startTime_) / writeInterval_) +
                                                 " time folders from " + startTimeName_ + " to endTime " +
                                                 numberText(endTime_) + " (at most 1e7)");
+    if (adjustTimeStep_ && maxDeltaT_ < minDeltaT())
+        controlDict_.error("maxDeltaT", "maxDeltaT " + numberText(maxDeltaT_) + " s is below minDeltaT " +
+                                            numberText(minDeltaT()) + " s (" +
+                                            (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
+                                            "): the run would take more than " +
+                                            numberText((endTime_ - startTime_) / maxDeltaT_) + " steps");
     if (!adjustTimeStep_ && deltaTRequested_ < minDeltaT())
         controlDict_.error("deltaT", "the fixed step " + numberText(deltaTRequested_) + " s is below minDeltaT " +
                                          numberText(minDeltaT()) + " s (" +

@@ -53,7 +53,7 @@ TEST(ProbeHistoriesDistance, PointProbeThatNoParticleReaches) {
     // the second location of the list, on its own line, is 5 m off
     const std::string e = errorOf([&] { run(c.path(), "fields (U);\nprobeLocations ((0.05 0 0)\n    (0.05 5 0));\n"); });
     EXPECT_TRUE(test::mentions(e, {"system/probeHistoriesDict:3: keyword 'probeLocations'", "point probe 'probe1' at (0.05 5 0)",
-                        "is farther than maxDistance 0.03 m", "from every particle of cloud soil at every selected time",
+                        "is 5 m outside the domain", "farther than maxDistance 0.03 m", "farther from every particle of cloud soil at every selected time",
                         "the nearest came 5 m (origId 5 at (0.05 0 0), time 0)", "read nan throughout"}));
     // a point the soil reaches later (particle 5 is at (0.2 -0.1) at t = 0.5): nan, then values
     const auto r = run(c.path(), "fields (U); probes { p { type point; location (0.2 -0.1 0); } }");

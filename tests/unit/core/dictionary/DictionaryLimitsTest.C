@@ -89,3 +89,12 @@ TEST(DictionaryVariables, UnusedUnknownEntriesAreErrorsUsedOnesVariables) {
     const auto v = Dictionary::fromString("dx 2;\nL #eval{ 10*$dx };\nkernel $dx;\n");
     EXPECT_NO_THROW(v.checkKeywordsAllowingVariables({"kernel", "L"}));
 }
+
+TEST(DictionaryLimits, IntegersBeyondALongNameTheirRange) {
+    // 2^63 rounds to the double of LONG_MAX: it passed the range check, then std::stol threw
+    // "stol", the whole message
+    const auto d = Dictionary::fromString("n 9223372036854775808;\n", "t");
+    EXPECT_HAS(sgfTest::inputErrorOf([&] { d.get<long>("n"); }), "t:1: keyword 'n': expected an integer in [");
+    const auto v = Dictionary::fromString("v 99999999999( 1 );\n", "t");
+    EXPECT_HAS(sgfTest::inputErrorOf([&] { v.get<std::vector<int>>("v"); }), "a list size of at most 1e9");
+}

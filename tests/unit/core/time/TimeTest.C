@@ -124,3 +124,4 @@ TEST(TimeNames, CollidingNamesGetMoreDigitsAndNeverTheStartTimes) {
     EXPECT_EQ(tz.writeName(), "1e-20");
     fs::remove_all(z);
 }
+TEST(TimeSettings, TinyMaxDeltaTIsAnError) { EXPECT_HAS(errorOf("maxDeltaT 1e-300;\n"), "maxDeltaT 1e-300 s is below minDeltaT"); }
