@@ -1,6 +1,8 @@
 #!/bin/bash
 # Every dictionary shipped in tutorials/ is read by Debian's real foamDictionary (-expand),
-# so users' OpenFOAM tools accept our files. Generated cases (runs/, cases/) are not checked.
+# so users' OpenFOAM tools accept our files. Generated cases (runs/, cases/) are not checked; a
+# fragment that a dictionary of its folder #includes (bladeDrawings) may use the includer's
+# variables, and is then read through that dictionary, as OpenFOAM reads it.
 set -u
 command -v foamDictionary >/dev/null || { echo "SKIP: foamDictionary not installed (apt-get install openfoam)"; exit 77; }
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
@@ -11,6 +13,8 @@ while IFS= read -r f; do
     d=$(dirname "$f")
     if out=$(cd "$(dirname "$d")" && foamDictionary -expand "$(basename "$d")/$(basename "$f")" 2>&1 >/dev/null); then
         echo "ok   ${f#$SGF_SOURCE_DIR/}"
+    elif grep -lqs "^ *#include *\"$(basename "$f")\"" "$d"/*; then
+        echo "ok   ${f#$SGF_SOURCE_DIR/} (a fragment: read through the dictionary that includes it)"
     else
         echo "FAIL ${f#$SGF_SOURCE_DIR/}"; echo "$out" | tail -5; fail=1
     fi

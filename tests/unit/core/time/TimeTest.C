@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -125,3 +127,16 @@ TEST(TimeNames, CollidingNamesGetMoreDigitsAndNeverTheStartTimes) {
     fs::remove_all(z);
 }
 TEST(TimeSettings, TinyMaxDeltaTIsAnError) { EXPECT_HAS(errorOf("maxDeltaT 1e-300;\n"), "maxDeltaT 1e-300 s is below minDeltaT"); }
+
+TEST(TimeSettings, BadEditDuringARunKeepsEveryOldSetting) {
+    const fs::path c = makeCase("maxCo 0.3;\n");
+    Time t(c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600)); // readIfModified looks twice a second
+    std::ofstream(c / "system" / "controlDict") // endTime is read, then maxCo fails
+        << "startFrom startTime; startTime 0; endTime 9; deltaT 1e-4; writeControl adjustableRunTime;\n"
+           "writeInterval 0.01; adjustTimeStep yes; maxCo 0;\n";
+    EXPECT_THROW(t.readIfModified(), sgf::InputError);
+    EXPECT_EQ(t.endTime(), 0.05); // not 9: the edit is taken whole or not at all
+    EXPECT_EQ(t.maxCo(), 0.3);
+    fs::remove_all(c);
+}
