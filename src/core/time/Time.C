@@ -210,9 +210,12 @@ double Time::chooseDeltaT(double stable) {
     // stopped there aims at the very number a run going on aims at)
     double target = endTime_;
     const bool adjustable = writeControl_ == WriteControl::adjustableRunTime && adjustTimeStep_;
+    targetIsEnd_ = true;
     if (adjustable) {
         const double next = slotTime(lastWriteSlot_ + 1);
-        if (next <= endTime_ + 1e-9 * writeInterval_) target = next;
+        const double roundOff = 1e-12 * std::max(std::abs(endTime_), std::abs(next));
+        if (next < endTime_ - roundOff) targetIsEnd_ = false;
+        if (next <= endTime_ + roundOff) target = next;
     }
     const double left = target - time_;
     landing_ = false;
@@ -233,6 +236,7 @@ double Time::chooseDeltaT(double stable) {
 
 void Time::increment() {
     time_ = landing_ ? target_ : time_ + deltaT_; // a step that ends on a write or the end ends there exactly
+    if (landing_ && targetIsEnd_) endLanded_ = true;
     landing_ = false;
     ++index_;
     writeTime_ = false;
@@ -261,10 +265,8 @@ void Time::increment() {
 }
 
 bool Time::reachedEnd() const {
-    // within round-off of endTime, or of the write time next to it (chooseDeltaT aims there)
-    const double tol = std::max(1e-9 * std::max(deltaT_, 1e-300),
-                                writeControl_ == WriteControl::adjustableRunTime ? 1e-9 * writeInterval_ : 0.0);
-    return time_ >= endTime_ - tol;
+    // landed on endTime (or on the write time within round-off of it, where chooseDeltaT aims)
+    return endLanded_ || time_ >= endTime_ - 1e-9 * std::max(deltaT_, 1e-300);
 }
 
 bool Time::running() const { return !stopNow_ && !reachedEnd(); }
