@@ -202,8 +202,8 @@ private:
             target->parent = &d;
             recordLiteral(d, key);
             if (++nesting_ > kMaxNesting)
-                fail(open.pos, "dictionaries nested more than " + std::to_string(kMaxNesting) +
-                                   " levels deep (at '" + key.text + "'" + inScope(d) + "; the limit of Dictionary.H)");
+                fail(open.pos, "dictionaries nested more than " + std::to_string(kMaxNesting) + " levels deep (at '" +
+                                   shorten(key.text) + "'; the limit of Dictionary.H)");
             parseEntries(*target, c, &open, depth);
             --nesting_;
             return;
@@ -259,7 +259,7 @@ private:
             if (t.isPunct('(') || t.isPunct('[') || t.isPunct('{')) {
                 if (static_cast<int>(open.size()) + nesting_ >= kMaxNesting)
                     fail(t.pos, "lists nested more than " + std::to_string(kMaxNesting) + " levels deep in entry '" +
-                                    key.text + "'" + inScope(d) + " (the limit of Dictionary.H)");
+                                    shorten(key.text) + "' (the limit of Dictionary.H)");
                 open.emplace_back(t.text[0], t.pos.line);
                 out.push_back(std::move(t));
             } else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) {

@@ -140,3 +140,14 @@ TEST(TimeSettings, BadEditDuringARunKeepsEveryOldSetting) {
     EXPECT_EQ(t.maxCo(), 0.3);
     fs::remove_all(c);
 }
+
+TEST(TimeSteps, AWriteIntervalBeyondEndTimeStillRunsToTheEnd) {
+    // (a tolerance of 1e-9 writeInterval once ended a run with writeInterval 1e9 before it began)
+    const fs::path c = makeCase("writeInterval 1e9;\nendTime 0.05;\n");
+    Time t(c);
+    EXPECT_TRUE(t.running());
+    const std::vector<double> times = stepTimes(t, 1);
+    EXPECT_GT(times.size(), 100u);
+    EXPECT_EQ(t.value(), 0.05);
+    fs::remove_all(c);
+}
