@@ -9,7 +9,9 @@ Description
     folders that ParaView (case.foam) and foamToVTK read.
 
 Usage
-    sphGeoFoam [-case DIR] [-noFunctionObjects] [-list kernel|constitutive|...]
+    sphGeoFoam [-case DIR] [-noFunctionObjects]
+    sphGeoFoam -list kernel|materials|softening|boundaries|integrator|artificialViscosity|
+                     tensileInstability|functions     (the models of a family, a line each)
 \*---------------------------------------------------------------------------*/
 #include "cloud/CaseState.H"
 #include "cloud/RunGuards.H"
@@ -23,6 +25,7 @@ Usage
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <omp.h>
 
@@ -31,23 +34,45 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The model families by the keyword that selects them in the case's dictionaries.
+const std::vector<std::pair<std::string, std::string>>& families() {
+    static const std::vector<std::pair<std::string, std::string>> f = {
+        {"kernel", "cloudProperties kernel { type ...; }"},
+        {"materials", "cloudProperties materials { <name> { type ...; } }"},
+        {"softening", "a material's softening { type ...; }"},
+        {"boundaries", "cloudProperties boundaries { <wall> { type ...; } }"},
+        {"integrator", "cloudProperties integrator { type ...; }"},
+        {"artificialViscosity", "cloudProperties artificialViscosity { type ...; }"},
+        {"tensileInstability", "cloudProperties tensileInstability { type ...; }"},
+        {"functions", "controlDict functions { <name> { type ...; } }"}};
+    return f;
+}
+
+template <class Family> std::map<std::string, std::string> described() {
+    std::map<std::string, std::string> d;
+    for (const auto& n : Family::Registry::names()) d[n] = Family::Registry::descriptions()[n];
+    return d;
+}
+
 bool listFamily(const std::string& family) {
-    std::vector<std::string> names;
-    if (family == "kernel") names = Kernel::Registry::names();
-    else if (family == "constitutive") names = ConstitutiveModel::Registry::names();
-    else if (family == "boundary") names = BoundaryModel::Registry::names();
-    else if (family == "integrator") names = Integrator::Registry::names();
-    else if (family == "artificialViscosity") names = ArtificialViscosity::Registry::names();
-    else if (family == "functionObject") names = FunctionObject::Registry::names();
-    else if (family == "softening") names = SofteningLaw::Registry::names();
-    else if (family == "tensileInstability") names = TensileInstability::Registry::names();
+    std::map<std::string, std::string> models;
+    if (family == "kernel") models = described<Kernel>();
+    else if (family == "materials") models = described<ConstitutiveModel>();
+    else if (family == "softening") models = described<SofteningLaw>();
+    else if (family == "boundaries") models = described<BoundaryModel>();
+    else if (family == "integrator") models = described<Integrator>();
+    else if (family == "artificialViscosity") models = described<ArtificialViscosity>();
+    else if (family == "tensileInstability") models = described<TensileInstability>();
+    else if (family == "functions") models = described<FunctionObject>();
     else {
-        std::cerr << "-list: unknown family '" << family
-                  << "'. Valid: kernel constitutive softening tensileInstability boundary integrator artificialViscosity "
-                     "functionObject\n";
+        std::cerr << "-list: unknown family '" << family << "'. Valid (the keywords that select the models):\n";
+        for (const auto& [name, where] : families()) std::cerr << "    " << name << "  (" << where << ")\n";
         return false;
     }
-    for (const auto& n : names) std::cout << n << '\n';
+    std::size_t w = 0;
+    for (const auto& m : models) w = std::max(w, m.first.size());
+    for (const auto& [name, what] : models)
+        std::cout << name << std::string(w + 2 - name.size(), ' ') << what << '\n';
     return true;
 }
 

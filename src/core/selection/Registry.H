@@ -4,7 +4,9 @@ Description
     Run-time selection: a model family keeps a name -> constructor table; a
     model adds itself with one line in its own .C file:
 
-        SGF_REGISTER(Kernel, CubicSpline, "cubicSpline");
+        SGF_REGISTER(Kernel, CubicSpline, "cubicSpline", "cubic B-spline, support 2h (Monaghan & Lattanzio 1985)");
+
+    The description is what `sphGeoFoam -list <family>` prints beside the name.
 
     Family::New(dict, ...) reads `type` and builds the model; an unknown name
     is an error naming the file, line and every valid name (sorted).
@@ -29,9 +31,15 @@ public:
         static std::map<std::string, Constructor> t;
         return t;
     }
-    static bool add(const std::string& name, Constructor c) {
+    static bool add(const std::string& name, Constructor c, const std::string& description) {
         table()[name] = std::move(c);
+        descriptions()[name] = description;
         return true;
+    }
+    /// One line per model: what it is (from its registration).
+    static std::map<std::string, std::string>& descriptions() {
+        static std::map<std::string, std::string> d;
+        return d;
     }
     static std::vector<std::string> names() {
         std::vector<std::string> n;
@@ -60,11 +68,12 @@ public:
 
 #define SGF_REGISTER_CONCAT2(a, b) a##b
 #define SGF_REGISTER_CONCAT(a, b) SGF_REGISTER_CONCAT2(a, b)
-/// Register `Model` (derived from Family) under `name` in Family::Registry.
-#define SGF_REGISTER(Family, Model, name)                                                  \
+/// Register `Model` (derived from Family) under `name` in Family::Registry, with a one-line
+/// description for -list.
+#define SGF_REGISTER(Family, Model, name, description)                                     \
     namespace {                                                                            \
     const bool SGF_REGISTER_CONCAT(registered_, Model) = Family::Registry::add(          \
         name, [](auto&&... a) -> std::unique_ptr<Family> {                                 \
             return std::make_unique<Model>(std::forward<decltype(a)>(a)...);               \
-        });                                                                                \
+        }, description);                                                                   \
     }

@@ -15,7 +15,7 @@ Usage
     softening { type exponential; cPeak 69e3; cResidual 15e3; eta 20; }
     softening { type table; epsilonP (0 0.05 0.2); c (69e3 30e3 15e3); }
 
-    (each law's own header has its keyword table)
+    (each law's own header, e.g. linear/LinearSoftening.H, has its keyword table)
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
 #include "core/selection/Registry.H"

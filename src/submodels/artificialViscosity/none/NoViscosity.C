@@ -1,14 +1,8 @@
-// No artificial viscosity: the term is compiled out of the interaction loop.
-#include "submodels/artificialViscosity/ArtificialViscosity.H"
+// Registration of none (the model and its Usage: NoViscosity.H).
+#include "submodels/artificialViscosity/none/NoViscosity.H"
 
 namespace sgf {
 
-class NoViscosity : public ArtificialViscosity {
-public:
-    explicit NoViscosity(const Dictionary& d) { d.checkKeywords({"type"}); }
-    bool active() const override { return false; }
-};
-
-SGF_REGISTER(ArtificialViscosity, NoViscosity, "none")
+SGF_REGISTER(ArtificialViscosity, NoViscosity, "none", "no artificial viscosity (the term is compiled out)")
 
 } // namespace sgf

@@ -82,6 +82,7 @@ Vec3 GhostParticles::velocityAt(double t) const {
     return (1 - a) * values_[k - 1] + a * values_[k];
 }
 
-SGF_REGISTER(BoundaryModel, GhostParticles, "ghostParticles")
+SGF_REGISTER(BoundaryModel, GhostParticles, "ghostParticles",
+             "wall particles as ghosts: no-slip or free-slip, Zhu's beta, moving and rotating walls")
 
 } // namespace sgf

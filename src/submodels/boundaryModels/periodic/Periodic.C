@@ -29,6 +29,6 @@ Vec3 Periodic::wrap(Vec3& x) const {
     return s;
 }
 
-SGF_REGISTER(BoundaryModel, Periodic, "periodic")
+SGF_REGISTER(BoundaryModel, Periodic, "periodic", "a pair of periodic planes (point, normal, period)")
 
 } // namespace sgf

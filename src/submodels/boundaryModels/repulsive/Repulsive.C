@@ -13,6 +13,7 @@ Repulsive::Repulsive(const Dictionary& d, const std::string& name, double dx) : 
     if (p1_ <= p2_) d.error("p1", "p1 must exceed p2");
 }
 
-SGF_REGISTER(BoundaryModel, Repulsive, "repulsive")
+SGF_REGISTER(BoundaryModel, Repulsive, "repulsive",
+             "repulsive wall particles, Lennard-Jones-type force (Monaghan 1994)")
 
 } // namespace sgf

@@ -17,6 +17,6 @@ std::vector<ImageTransform> SymmetryPlane::imageTransforms() const {
     return {t};
 }
 
-SGF_REGISTER(BoundaryModel, SymmetryPlane, "symmetryPlane")
+SGF_REGISTER(BoundaryModel, SymmetryPlane, "symmetryPlane", "a symmetry plane: mirror images of the soil")
 
 } // namespace sgf

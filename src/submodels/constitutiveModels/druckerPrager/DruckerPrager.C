@@ -162,6 +162,7 @@ void DruckerPrager::correctStress(ParticleFields& f, const std::vector<int>& mem
     }
 }
 
-SGF_REGISTER(ConstitutiveModel, DruckerPrager, "druckerPrager")
+SGF_REGISTER(ConstitutiveModel, DruckerPrager, "druckerPrager",
+             "non-associated Drucker-Prager, perfectly plastic or softening, return mapping")
 
 } // namespace sgf

@@ -15,6 +15,6 @@ void LinearElastic::correctStress(ParticleFields& f, const std::vector<int>& mem
     }
 }
 
-SGF_REGISTER(ConstitutiveModel, LinearElastic, "linearElastic")
+SGF_REGISTER(ConstitutiveModel, LinearElastic, "linearElastic", "hypoelastic linear elasticity")
 
 } // namespace sgf

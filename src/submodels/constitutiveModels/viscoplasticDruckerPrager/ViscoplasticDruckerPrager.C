@@ -67,6 +67,7 @@ void ViscoplasticDruckerPrager::correctStress(ParticleFields& f, const std::vect
     }
 }
 
-SGF_REGISTER(ConstitutiveModel, ViscoplasticDruckerPrager, "viscoplasticDruckerPrager")
+SGF_REGISTER(ConstitutiveModel, ViscoplasticDruckerPrager, "viscoplasticDruckerPrager",
+             "Drucker-Prager with Peirce viscoplasticity and strain softening (Chen 2013)")
 
 } // namespace sgf

@@ -6,7 +6,10 @@ Description
     aD = 10/(7 pi h^2) in 2-D, 1/(pi h^3) in 3-D; support 2h.
 
 Usage
-    kernel { type cubicSpline; }
+    kernel { type cubicSpline; }     // h = smoothingLengthRatio dx (cloudProperties)
+
+    | keyword | meaning                          | default |
+    | type    | cubicSpline                      | -       |
 \*---------------------------------------------------------------------------*/
 #include "submodels/kernels/Kernel.H"
 

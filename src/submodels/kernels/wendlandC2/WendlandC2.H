@@ -7,7 +7,10 @@ Description
     instability of the cubic spline.
 
 Usage
-    kernel { type wendlandC2; }
+    kernel { type wendlandC2; }     // h = smoothingLengthRatio dx (cloudProperties)
+
+    | keyword | meaning                          | default |
+    | type    | wendlandC2                       | -       |
 \*---------------------------------------------------------------------------*/
 #include "submodels/kernels/Kernel.H"
 

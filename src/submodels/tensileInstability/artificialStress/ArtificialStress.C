@@ -46,6 +46,7 @@ bool ArtificialStress::tensor(const SymmTensor& s, double rho, double epsilon, S
     return true;
 }
 
-SGF_REGISTER(TensileInstability, ArtificialStress, "artificialStress")
+SGF_REGISTER(TensileInstability, ArtificialStress, "artificialStress",
+             "artificial stress against the tensile instability (Monaghan 2000; Gray et al. 2001)")
 
 } // namespace sgf

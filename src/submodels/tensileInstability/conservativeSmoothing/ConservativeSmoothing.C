@@ -80,6 +80,7 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
         }
 }
 
-SGF_REGISTER(TensileInstability, ConservativeSmoothing, "conservativeSmoothing")
+SGF_REGISTER(TensileInstability, ConservativeSmoothing, "conservativeSmoothing",
+             "conservative smoothing of velocity and density (Randles & Libersky 1996)")
 
 } // namespace sgf

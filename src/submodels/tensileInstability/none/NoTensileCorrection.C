@@ -1,15 +1,8 @@
-// No tensile-instability remedy: nothing is added to the pair loop or the step.
-#include "submodels/tensileInstability/TensileInstability.H"
+// Registration of none (the model and its Usage: NoTensileCorrection.H).
+#include "submodels/tensileInstability/none/NoTensileCorrection.H"
 
 namespace sgf {
 
-class NoTensileCorrection : public TensileInstability {
-public:
-    explicit NoTensileCorrection(const Dictionary& d) { d.checkKeywords({"type"}); }
-    Kind kind() const override { return Kind::none; }
-    std::string describe() const override { return "none"; }
-};
-
-SGF_REGISTER(TensileInstability, NoTensileCorrection, "none")
+SGF_REGISTER(TensileInstability, NoTensileCorrection, "none", "no tensile-instability remedy")
 
 } // namespace sgf
