@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    The one SPH interaction loop (theory.md §1), compiled per scene: the
+    The one SPH interaction loop (docs/theory.md §2), compiled per scene: the
     dimension and the terms a case switches on are template parameters, so an
     inviscid scene has no viscosity code and a scene without ghost or repulsive
     walls has no wall branch in the loop that runs.

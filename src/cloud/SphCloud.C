@@ -490,7 +490,7 @@ void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
     });
     wallsPacked_ = true; // until a wall moves (moveWalls, setWallTime) or is removed
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
-        // R from the stress at the evaluation time (theory.md §1); zero where nothing is in tension
+        // R from the stress at the evaluation time (docs/theory.md Eq. 2.8); zero where nothing is in tension
         R_.assign(f_.size(), SymmTensor{});
         std::vector<long> tensile(ranges_.size(), 0);
         forSoilRanges([&](int t, long b, long e) {

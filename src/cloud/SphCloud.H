@@ -148,7 +148,7 @@ public:
     long nWallCorrections() const { return wallCorrections_; }
     /// Particles in tension at the last evaluation (artificial stress only).
     long nTensile() const { return nTensile_; }
-    /// Load that the soil puts on a wall (theory.md §3, the study's Eq. 3-62...3-64): the reaction
+    /// Load that the soil puts on a wall (docs/theory.md Eq. 9.1, the study's Eq. 3-62...3-64): the reaction
     /// of the pair forces, f_j = -sum_i m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2) . grad_i W_ij
     /// (a ghost's stress is its soil partner's, as in the pair loop; a repulsive wall takes
     /// minus its push; with `kernelGradientCorrection full` the corrected pair force), summed over

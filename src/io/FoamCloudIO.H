@@ -3,7 +3,7 @@
 Description
     OpenFOAM lagrangian output and input of a CloudData, in the layout that
     ParaView 5.11's OpenFOAM reader and ESI v1912 foamToVTK read
-    (docs/conventions.md):
+    (docs/fileFormats.md):
 
         <case>/case.foam
         <case>/constant/polyMesh/{points,faces,owner,neighbour,boundary}

@@ -9,7 +9,7 @@ Description
 
     Binary lists are `N\n(` raw bytes `)`; OpenFOAM's binary lagrangian
     `positions` are per particle `(` 3 doubles + label `)` `\n`
-    (see docs/conventions.md).
+    (see docs/fileFormats.md).
 
     Errors are sgf::InputError "file:line: message" (ascii) or
     "file: byte N: message" (inside binary data).

@@ -12,7 +12,7 @@ Description
                               then `cycles` cycles +ga -> -ga -> +ga; the last
                               cycle gives G_sec = (tau(+ga) - tau(-ga)) / (2 ga)
                               and the damping xi = A_loop / (2 pi tau_a ga)
-                              (theory.md §2, Section 3.5.3)
+                              (docs/theory.md Eq. 7.6, Section 3.5.3)
 
 Usage (system/soilElementTestDict)
     dimension     3;

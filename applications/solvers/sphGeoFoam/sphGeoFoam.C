@@ -3,7 +3,7 @@ Application
     sphGeoFoam
 
 Description
-    Explicit SPH solver for soils that flow, fail and shake (theory.md). Reads
+    Explicit SPH solver for soils that flow, fail and shake (docs/theory.md). Reads
     system/controlDict, constant/cloudProperties and the clouds of the start
     time folder (made by setParticles), advances the cloud and writes time
     folders that ParaView (case.foam) and foamToVTK read.

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    wallLoads: the force and torque the soil puts on walls (theory.md §3, the
+    wallLoads: the force and torque the soil puts on walls (docs/theory.md Eq. 9.1, 9.2; the
     study's Eq. 3-62...3-64, SphCloud::wallLoad), with the walls' displacement
     since the start, and what a test reads from them:
       - `pressure`: the force along `direction` over `area` (a footing: the

@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Artificial-viscosity family (theory.md §1). `monaghan` (Monaghan 1992):
+    Artificial-viscosity family (docs/theory.md Eq. 2.6). `monaghan` (Monaghan 1992):
         Pi_ij = (-alpha cbar phi + beta phi^2) / rhobar   if v_ij . r_ij < 0
         phi   = h v_ij . r_ij / (|r_ij|^2 + 0.01 h^2)
     `none` compiles the term out of the interaction loop.

@@ -3,7 +3,7 @@
 Description
     Constitutive-model family: advances the stress of one material's particles
     over dt from their strain rate and spin. Every model applies the Jaumann
-    rotation explicitly (theory.md §1: dsigma/dt = sigma_o + w.sigma - sigma.w)
+    rotation explicitly (docs/theory.md Eq. 2.5: dsigma/dt = sigma_o + w.sigma - sigma.w)
     and its own material part (elastic predictor / return mapping).
     Elastic constants: any two of E, nu, K, G.
 

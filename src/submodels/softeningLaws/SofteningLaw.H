@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Strain-softening family (theory.md §2 "Strain softening"; Chen 2013
+    Strain-softening family (docs/theory.md §5; Chen 2013
     Sections 3.5.2, 4.4.1): the cohesion as a function of the accumulated
     equivalent plastic strain, c(epsP), and the plastic modulus
     Hp = dc/depsP (negative while softening, 0 on the residual floor).

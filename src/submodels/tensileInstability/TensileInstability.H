@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Remedies for the tensile instability of SPH in solids (theory.md §1;
+    Remedies for the tensile instability of SPH in solids (docs/theory.md §2.2, §2.3;
     study App. B): under tension, particles clump. Selected once per cloud:
 
     `none`                  nothing (the default): no code in the pair loop.

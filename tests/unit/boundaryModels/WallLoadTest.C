@@ -1,4 +1,4 @@
-// Wall loads (theory.md §3; the study's Eq. 3-62...3-64): a soil block under a uniform
+// Wall loads (docs/theory.md Eq. 9.1; the study's Eq. 3-62...3-64): a soil block under a uniform
 // pressure p on a ghost floor puts the force -p L (per unit length) on it, with the torque
 // -p L^2/2 about the block's left end, for a no-slip and a free-slip floor; a repulsive floor
 // takes minus its push.

@@ -27,7 +27,7 @@ TEST(DruckerPragerReturn, MatchingConstants) {
     EXPECT_EQ(sh.alpha, 0.0);
     EXPECT_EQ(sh.kappa, 1.0);
     auto ps0 = DruckerPragerConstants::fromAngles(0, 0, "outerCone");
-    EXPECT_NEAR(ps0.kappa, 2 / std::sqrt(3.0), 1e-14); // 1.155 c in pure shear (theory.md)
+    EXPECT_NEAR(ps0.kappa, 2 / std::sqrt(3.0), 1e-14); // 1.155 c in pure shear (docs/theory.md Eq. 4.3)
     auto dil = DruckerPragerConstants::fromAngles(30, 10, "planeStrain");
     EXPECT_GT(dil.alphaPsi, 0.0);
     EXPECT_LT(dil.alphaPsi, dil.alpha);

@@ -33,7 +33,7 @@ TEST(SofteningLaws, PeakFloorAndSlopeAgreeWithTheirFormulas) {
     EXPECT_DOUBLE_EQ(lin->Hp(0.001), -1e7);
     EXPECT_DOUBLE_EQ(lin->Hp(1.0), 0.0);
     auto hyp = law(kLaws[1]);
-    EXPECT_NEAR(hyp->Hp(0), -1.0 / 1.2e-4, 1e-6);   // initial slope -1/k1 (theory.md: -8.3 kPa)
+    EXPECT_NEAR(hyp->Hp(0), -1.0 / 1.2e-4, 1e-6);   // initial slope -1/k1 (docs/theory.md Eq. 5.2: -8.3 kPa)
     EXPECT_NEAR(hyp->c(0.1), 2.68e3 - 0.1 / (1.2e-4 + 3.9e-4 * 0.1), 1e-9);
     auto tab = law(kLaws[3]);
     EXPECT_DOUBLE_EQ(tab->c(0.001), 0.5 * (69e3 + 40e3));

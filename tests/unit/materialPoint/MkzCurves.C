@@ -1,4 +1,4 @@
-// MKZ backbone and Masing loops (theory.md §2, Section 3.3.3) through the material-point driver:
+// MKZ backbone and Masing loops (docs/theory.md §7, Section 3.3.3) through the material-point driver:
 // in simple shear the octahedral form reduces to tau = G0 g / (1 + a (g/g_r)^b) with g_r = c/G0
 // (phi = 0, shear matching); after a reversal the branch is the backbone scaled by n = 2. The
 // secant modulus and the damping of the driver's loop are compared with the closed-form loop.

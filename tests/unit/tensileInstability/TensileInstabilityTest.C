@@ -1,4 +1,4 @@
-// Tensile-instability remedies (theory.md §1): the artificial stress R of Monaghan (2000) from
+// Tensile-instability remedies (docs/theory.md §2.2, §2.3): the artificial stress R of Monaghan (2000) from
 // the tensile principal stresses only; in a cloud, no term without tension, momentum conserved
 // with it; conservative smoothing (Randles & Libersky 1996) conserves momentum and smooths.
 #include "LatticeCloud.H"

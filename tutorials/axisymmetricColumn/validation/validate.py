@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """axisymmetricColumn validation: normalised run-out and final height against Lube et al. (2004).
 
-Fits (cases.md A.3), a = hi/ri:
+Fits (Lube et al. 2004, the study's 2.4; tutorials/axisymmetricColumn/README.md), a = hi/ri:
   run-out (r_inf - ri)/ri = 1.24 a (a < 1.7);  1.6 a^(1/2) (a > 1.7)
   final height h_inf/ri   = a (a < 1.7);       0.88 a^(1/6) (1.7 < a < 10)
   regimes: a < 0.74 flat undisturbed top; 0.74 < a < 1.7 cone at the initial height; a > 1.7 the whole top flows

@@ -2,7 +2,7 @@
 """cantileverBeam validation: first-mode period against the beam formula, damping by logarithmic
 decrement, and a check for particle clumping (the tensile instability).
 
-Reference (cases.md B.4; study App. B, Eq. B-3; Gray, Monaghan & Swift 2001):
+Reference (tutorials/cantileverBeam/README.md; study App. B, Eq. B-3; Gray, Monaghan & Swift 2001):
   omega = (beta L)^2 / L^2 * sqrt(E H^2 / (12 rho (1 - nu^2))),  beta L = 1.875  ->  T = 0.1906 s
   the study's SPH: T = 0.2 s; damping 0.5 % with artificial stress, 4.5 % with conservative
   smoothing (the physical answer is zero).

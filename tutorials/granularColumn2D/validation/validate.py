@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """granularColumn2D validation: runout, deposit height and the undisturbed zone against the references.
 
-References (cases.md A.1, A.2):
+References (tutorials/granularColumn2D/README.md; the study's App. A, 2.3):
   * Lube et al. (2005) as the study's Eq. 2-23: (d_inf - d_i)/d_i = 1.6 a for a < 1.8  -> 0.360 m for a = 0.5
   * Lube et al. (2005) as quoted by Lagree, Staron & Popinet (2011): 1.2 a          -> 0.320 m
   * an undisturbed region (epsilonP = 0) stays at the initial height when a < 1.8 (Lube 2005; Bui 2008)

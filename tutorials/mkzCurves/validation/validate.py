@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """mkzCurves validation: G/Gmax and damping of the material-point cyclic shear against the
-closed-form MKZ backbone with Masing branches (theory.md §2, Section 3.3.3).
+closed-form MKZ backbone with Masing branches (docs/theory.md Eq. 7.1-7.6, Section 3.3.3).
 
 In simple shear the octahedral form reduces to tau = G0 g / (1 + a (g/g_r)^b), g_r = c/G0
 (phi = 0, shear matching). For an amplitude ga: G_sec/G0 = 1/(1 + a (ga/g_r)^b); the loop is two

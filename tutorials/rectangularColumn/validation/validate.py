@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rectangularColumn validation: run-out of the 3-D and 2-D collapses against Lube et al. (2005).
 
-References (cases.md A.2): hi = 4 cm, di = 8 cm, a = 0.5
+References (tutorials/rectangularColumn/README.md; the study's 2.3): hi = 4 cm, di = 8 cm, a = 0.5
   * study's Eq. 2-23, (d_inf - d_i)/d_i = 1.6 a for a < 1.8      -> 14.4 cm
   * Lube 2005 as quoted by Lagree, Staron & Popinet (2011): 1.2 a -> 12.8 cm
   * the study's own SPH: 3-D 13.9 cm (3.5 %), 2-D 17.5 cm (21.5 %)

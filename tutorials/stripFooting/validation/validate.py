@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """stripFooting validation: pressure against settlement of a rigid rough strip footing.
 
-Reference (cases.md B.5): a weightless phi = 0 soil on a deep stratum fails under the Prandtl
+Reference (README.md): a weightless phi = 0 soil on a deep stratum fails under the Prandtl
 limit pressure q = (2 + pi) c (c = 69 kPa: 354.7 kPa). The study's curves (Figs. 4-5 ... 4-10):
 the perfectly plastic curve does not depend on the spacing, the rate-independent softening one
 does, and the viscoplastic one again does not.

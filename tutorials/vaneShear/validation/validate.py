@@ -2,7 +2,7 @@
 """vaneShear validation: undrained strength from the torque on the blade against peripheral
 displacement, the peak strength against the rotation rate, the yielded band.
 
-Reference (cases.md B.6; the study's 3.5.1, Figs. 3-6, 3-8, 3-11; Wartman 1999, 2005):
+Reference (tutorials/vaneShear/README.md; the study's 3.5.1, Figs. 3-6, 3-8, 3-11; Wartman 1999, 2005):
   peak Su = 5.02 kPa at 0.4 rad/s (the case calibrates its peak cohesion on it);
   peak Su rising with the rate over about 3.8 ... 5.2 kPa for 0.1 ... 1 rad/s (Fig. 3-8);
   the yielded zone a thin band at the blade circumference (Fig. 3-6b);

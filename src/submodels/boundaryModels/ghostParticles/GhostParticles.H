@@ -2,7 +2,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     Ghost (dummy) wall particles (Libersky 1993; Zhu 1999; Bui et al. 2008),
-    theory.md §3. Several layers of fixed particles take part in the soil
+    docs/theory.md §8.1. Several layers of fixed particles take part in the soil
     particles' sums. For the pair (soil A, ghost B) the ghost carries A's stress
     and density and the velocity (Eq. 3-60, 3-61)
         noSlip:   vB = (1 - beta) vA + beta vWall

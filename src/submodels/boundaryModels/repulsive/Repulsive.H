@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Repulsive boundary particles (Monaghan 1994), theory.md §3: a wall particle
+    Repulsive boundary particles (Monaghan 1994), docs/theory.md Eq. 8.3: a wall particle
     at distance r < r0 pushes a soil particle with the Lennard-Jones-type force
     per unit mass
         F = D [ (r0/r)^p1 - (r0/r)^p2 ] r_vec / r^2.

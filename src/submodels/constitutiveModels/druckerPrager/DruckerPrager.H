@@ -2,14 +2,14 @@
 /*---------------------------------------------------------------------------*\
 Description
     Drucker-Prager elastoplasticity, non-associated, perfectly plastic or with
-    a strain-softening cohesion c(epsP) (theory.md §2; de Souza Neto, Peric &
+    a strain-softening cohesion c(epsP) (docs/theory.md §4; de Souza Neto, Peric &
     Owen 2008 §8.3):
         f   = sqrt(J2) + alpha I1 - kappa c
         Phi = sqrt(J2) + alphaPsi I1
     Return mapping: trial s*, p*; if f* > 0,
         dgamma = f* / (G + 9 alpha K alphaPsi),
         s = (1 - G dgamma / sqrt(J2*)) s*,  p = p* - 3 K alphaPsi dgamma;
-    with softening, dgamma solves the consistency equation (theory.md §2)
+    with softening, dgamma solves the consistency equation (docs/theory.md Eq. 4.7)
         sqrt(J2*) - G dgamma + 3 alpha (p* - 3 K alphaPsi dgamma) - kappa c(epsP_n + kappa dgamma) = 0
     by a Newton iteration safeguarded by bisection (the slope -G - 9 alpha K alphaPsi
     - kappa^2 Hp can vanish for steep softening);
@@ -17,7 +17,7 @@ Description
     on the apex, p = kappa c / (3 alpha), s = 0 (for c = 0: sigma = 0, the
     "tension cracking" treatment of Bui et al. 2008).
     Accumulated equivalent plastic strain epsilonP += kappa dgamma (Eq. 3-42).
-    Constants from the Mohr-Coulomb angles (theory.md §2):
+    Constants from the Mohr-Coulomb angles (docs/theory.md Eq. 4.3):
         planeStrain: alpha = tan(phi)/sqrt(9 + 12 tan^2 phi), kappa = 3/sqrt(9 + 12 tan^2 phi)
         outerCone:   alpha = 2 sin(phi)/(sqrt3 (3 - sin phi)), kappa = 6 cos(phi)/(sqrt3 (3 - sin phi))
         innerCone:   alpha = 2 sin(phi)/(sqrt3 (3 + sin phi)), kappa = 6 cos(phi)/(sqrt3 (3 + sin phi))

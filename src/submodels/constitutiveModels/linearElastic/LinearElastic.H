@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Hypoelastic linear elasticity in rate form (theory.md §2):
+    Hypoelastic linear elasticity in rate form (docs/theory.md Eq. 4.1):
         sigma_o = 2G e_dot + K eps_v_dot I,  e_dot = eps_dot - eps_v_dot I/3
     plus the Jaumann rotation. Plane strain keeps sigma_zz (eps_zz_dot = 0).
 

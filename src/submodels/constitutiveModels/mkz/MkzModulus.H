@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Cyclic nonlinearity inside the yield surface (theory.md §2; Chen 2013
+    Cyclic nonlinearity inside the yield surface (docs/theory.md §7; Chen 2013
     Section 3.3.3; Matasovic & Vucetic 1993): the shear modulus of the elastic
     predictor follows the modified Kondner-Zelasko backbone with Masing
     unloading and reloading,

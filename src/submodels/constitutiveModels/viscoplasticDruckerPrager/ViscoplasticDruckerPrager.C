@@ -19,7 +19,7 @@ ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, con
     if (f <= 0.0) { r.sigma = trial; return r; }
     const double Ge = G + 9.0 * dp.alpha * K * dp.alphaPsi;
     const double q0 = sqrtJ2 + 3.0 * dp.alpha * p; // > kappa c >= 0 here
-    // Eq. 3-41 and its derivative (theory.md)
+    // Eq. 3-41 and its derivative (docs/theory.md Eq. 6.2, 6.3)
     auto F = [&](double x, double& dF) {
         const double q = q0 - Ge * x;
         const double den = gamma1 * x + dt;

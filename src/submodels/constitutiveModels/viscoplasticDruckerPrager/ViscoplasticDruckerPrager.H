@@ -2,15 +2,15 @@
 /*---------------------------------------------------------------------------*\
 Description
     Drucker-Prager with Peirce viscoplasticity (Chen 2013 Section 3.3.2,
-    theory.md §2): outside the yield surface the plastic multiplier rate is
+    docs/theory.md §6): outside the yield surface the plastic multiplier rate is
         lambdaDot = (1/gamma1) [ (q(sigma)/sigmaY)^(1/gamma2) - 1 ],
         q = sqrt(J2) + alpha I1,  sigmaY = kappa c(epsP),
     so the stress may exceed the static strength by an amount that grows with
     the strain rate. The increment solves Eq. 3-41,
         F(dg) = [sqrt(J2*) - G dg + 3 alpha (p* - 3 K alphaPsi dg)] (dt/(gamma1 dg + dt))^gamma2
                 - kappa c(epsP_n + kappa dg) = 0,
-    by Newton with the derivative of theory.md, safeguarded by bisection (F is
-    steep near dg = 0: theory.md's numerics note). gamma1 -> 0 is the
+    by Newton with the derivative of docs/theory.md Eq. 6.3, safeguarded by
+    bisection (F is steep near dg = 0: docs/theory.md §6). gamma1 -> 0 is the
     rate-independent model (druckerPrager), to round-off. The cohesion is
     constant (c) or softens (softening { ... }, SofteningLaw.H); the
     viscosity regularises softening, so results converge with the spacing.

@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Cubic B-spline kernel (Monaghan & Lattanzio 1985), theory.md §1:
+    Cubic B-spline kernel (Monaghan & Lattanzio 1985), docs/theory.md Eq. 1.1:
         W(q) = aD { 1 - 1.5q^2 + 0.75q^3  (0<=q<1);  0.25(2-q)^3 (1<=q<2);  0 }
     aD = 10/(7 pi h^2) in 2-D, 1/(pi h^3) in 3-D; support 2h.
 

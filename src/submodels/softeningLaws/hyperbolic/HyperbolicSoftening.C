@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Hyperbolic softening (Lo 1972, as reconstructed in theory.md §2):
+    Hyperbolic softening (Lo 1972, as we read the study: docs/theory.md Eq. 5.2):
         c(epsP) = max(cResidual, cPeak - epsP / (k1 + k2 epsP))
     The initial slope is -1/k1. The study quotes k1 = 0.12, k2 = 0.39 with c in kPa
     (units 1/kPa); in SI (c in Pa) that is k1 = 1.2e-4, k2 = 3.9e-4 [1/Pa].

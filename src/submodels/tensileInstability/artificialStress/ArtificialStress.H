@@ -1,8 +1,9 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001; theory.md
-    §1, the study's Eq. 3-10 [reconstructed]). The momentum equation gains
+    Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001; docs/theory.md
+    Eq. 2.8-2.10; the study's Eq. 3-10 is illegible: we follow Gray et al.).
+    The momentum equation gains
         dv_i/dt += sum_j m_j f_ij^n (R_i + R_j) . grad_i W_ij,
         f_ij = W(r_ij) / W(dx),
     where R_i is built in the principal axes of sigma_i (Eigen's self-adjoint

@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    Conservative smoothing (Randles & Libersky 1996; theory.md §1, study
+    Conservative smoothing (Randles & Libersky 1996; docs/theory.md Eq. 2.11, study
     App. B): at the start of every step the soil's velocity and density are
     relaxed towards their neighbour average,
         v_i <- v_i + alpha sum_j (2 m_j / (rho_i + rho_j)) (v_j - v_i) W_ij
