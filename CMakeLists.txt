@@ -10,8 +10,8 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # The interaction loop keeps ~20 values live per pair: with the x86-64 baseline (16 SSE
-# registers, no FMA) they spill to the stack; -march=native (AVX2/AVX-512, FMA) runs the
-# anchor scene 1.5x faster on the 2-core EPYC (docs/performance.md). Allwmake -portable: OFF.
+# registers, no FMA) they spill to the stack; -march=native (AVX2/AVX-512, FMA) keeps them in
+# registers (the gain is measured in docs/performance.md). Allwmake -portable: OFF.
 option(SGF_NATIVE "Optimise for the build machine (-march=native)" ON)
 if(SGF_NATIVE)
   add_compile_options(-march=native)

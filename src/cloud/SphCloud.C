@@ -443,8 +443,8 @@ void SphCloud::computeRatesAhead(double dt) {
     ensureNeighbours();
     // sigma to the evaluation time through the constitutive model, as the step's own update
     // does: a linear extrapolation with the last effective rate is cheaper but leaves the
-    // yield surface (a particle just returned to the apex is predicted in tension), and a
-    // 3-D column blew up with it (rectangularColumn, 0.19 s)
+    // yield surface (a particle just returned to the apex is predicted in tension) and
+    // makes a 3-D collapse blow up
     if (dt > 0) predictStress(dt);
     {
         Stopwatch sw(times_.interactions);

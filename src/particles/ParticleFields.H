@@ -10,7 +10,6 @@ Description
     written with every time folder and restored on restart.
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
-#include "io/CloudData.H"
 
 #include <map>
 #include <string>
@@ -46,7 +45,6 @@ struct ParticleFields {
     std::map<std::string, std::vector<SymmTensor>> tensorState;
 
     std::size_t size() const { return x.size(); }
-    std::size_t nImage() const { return size() - nSoil - nWall; }
 
     /// Add (or find) a named scalar state field of nSoil entries, initialised to v0.
     std::vector<double>& addScalar(const std::string& name, double v0 = 0.0);

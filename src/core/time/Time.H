@@ -91,7 +91,6 @@ public:
     const std::string& lastWriteName() const { return lastWriteName_; }
     /// Signals, stopAt writeNow/noWriteNow edits: ask to stop (writing or not).
     void requestStop(bool write);
-    bool stopRequested() const { return stopNow_; }
 
     /// Re-read controlDict if it changed on disk (runTimeModifiable); returns true if re-read.
     bool readIfModified();

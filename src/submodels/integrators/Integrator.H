@@ -74,7 +74,6 @@ public:
     static std::unique_ptr<Integrator> New(const Dictionary& d);
     virtual ~Integrator() = default;
     virtual void step(IntegrableSystem& s, double dt) = 0;
-    virtual int evaluationsPerStep() const = 0;
     /// Scheme memory that a restart must restore (leap-frog: the previous dt).
     virtual double memory() const { return 0; }
     virtual void setMemory(double) {}

@@ -19,9 +19,9 @@ Description
     equation's wall term is 2 sigma_A . G_A / rho (G_A the sum of the ghosts'
     kernel gradients). With beta = 1 (vB = vWall) the velocity gradient's wall
     term is only -vA (x) G_A, not the adjoint of that force, and an elastic
-    solid at rest gains energy from round-off: 38 kPa after 1.2 s in a 10 cm
-    clay block, whatever the time step. beta = 2 makes the two terms adjoint;
-    betaMax 1.5 keeps the block at rest (0.04 Pa).
+    solid at rest gains energy from round-off, whatever the time step.
+    beta = 2 makes the two terms adjoint; betaMax 1.5 keeps the solid at rest
+    (tests/regression/ghostWallStability.sh measures both).
 
 Usage
     floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
@@ -36,7 +36,7 @@ Usage
     | slip     | noSlip or freeSlip               | noSlip  |
     | betaMax  | cap of beta (Zhu et al.); keep it >= 1.5 for solids: with 1 the
     |          | ghosts take the wall's velocity and an elastic solid at rest grows
-    |          | noise from round-off (below; the solver warns) | 1.5 |
+    |          | noise from round-off (Description; the solver warns) | 1.5 |
     | removeAt | time at which the wall vanishes  | never   |
     | rotation | { origin (x y z); axis (ax ay az); omega w; rampTime tr; } rigid rotation
     |          | at w rad/s about the axis through origin (a vane blade), reached linearly
@@ -70,7 +70,6 @@ public:
     bool timeDependent() const { return times_.size() > 1; }
     /// Rigid rotation (omega == 0: none): angular velocity vector and a point on the axis.
     bool rotates() const { return omega_ != 0.0; }
-    Vec3 angularVelocity() const { return omega_ * axis_; }
     /// Angular velocity at time t (ramped over rampTime).
     Vec3 angularVelocityAt(double t) const {
         const double f = rampTime_ > 0 ? std::clamp(t / rampTime_, 0.0, 1.0) : 1.0;

@@ -9,7 +9,6 @@ SymmetryPlane::SymmetryPlane(const Dictionary& d, const std::string& name, doubl
     n_ = unitNormal(d);
 }
 
-SymmTensor SymmetryPlane::reflectTensor(const SymmTensor& s) const { return mirror(s, n_); }
 
 std::vector<ImageTransform> SymmetryPlane::imageTransforms() const {
     ImageTransform t;

@@ -27,10 +27,7 @@ public:
     const Vec3& normal() const { return n_; }
 
     double distance(const Vec3& x) const { return dot(x - p_, n_); }
-    Vec3 reflectPoint(const Vec3& x) const { return x - (2.0 * distance(x)) * n_; }
-    Vec3 reflectVector(const Vec3& v) const { return v - (2.0 * dot(v, n_)) * n_; }
     /// R s R with R = I - 2 n n.
-    SymmTensor reflectTensor(const SymmTensor& s) const;
     std::vector<ImageTransform> imageTransforms() const override;
 
 private:

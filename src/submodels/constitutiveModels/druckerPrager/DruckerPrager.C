@@ -2,12 +2,15 @@
 #include "submodels/constitutiveModels/linearElastic/LinearElastic.H"
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 namespace sgf {
 
 DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double psiDeg,
                                                           const std::string& matching) {
-    auto pair = [&](double angDeg, double& a, double& k) {
+    auto coefficients = [&](double angDeg) { // (alpha, kappa) of the cone for an angle
+        double a = 0, k = 0;
         const double ph = angDeg * M_PI / 180.0, t = std::tan(ph), s = std::sin(ph);
         if (matching == "planeStrain") {
             const double q = std::sqrt(9.0 + 12.0 * t * t);
@@ -19,11 +22,11 @@ DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double 
         } else { // shear: kappa = 1, alpha from the plane-strain ratio alpha/kappa = tan(phi)/3
             a = t / 3.0; k = 1.0;
         }
+        return std::make_pair(a, k);
     };
     DruckerPragerConstants c;
-    double kPsi;
-    pair(phiDeg, c.alpha, c.kappa);
-    pair(psiDeg, c.alphaPsi, kPsi);
+    std::tie(c.alpha, c.kappa) = coefficients(phiDeg);
+    c.alphaPsi = coefficients(psiDeg).first; // the potential's kappa is a constant: no part of its gradient
     return c;
 }
 
@@ -52,7 +55,7 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     // apex: hydrostatic stress at the cone tip
     const double pApex = dp.kappa * c / (3.0 * dp.alpha);
     r.sigma = SymmTensor(pApex, 0, 0, pApex, 0, pApex);
-    r.dEpsP = dp.kappa * (sqrtJ2 / G + std::abs(p - pApex) / (3.0 * K) * (dp.alpha > 0 ? 1.0 : 0.0));
+    r.dEpsP = dp.kappa * (sqrtJ2 / G + std::abs(p - pApex) / (3.0 * K)); // (alpha > 0 here)
     r.mode = 2;
     return r;
 }

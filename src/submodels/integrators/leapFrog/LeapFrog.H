@@ -37,7 +37,6 @@ public:
         s.kickStressDrift(dtKick, dt);
         dtPrev_ = dt;
     }
-    int evaluationsPerStep() const override { return 1; }
     double memory() const override { return dtPrev_; }
     void setMemory(double m) override { dtPrev_ = m; }
 

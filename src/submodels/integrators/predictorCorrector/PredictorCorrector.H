@@ -32,7 +32,6 @@ public:
         s.updateStressSplit(dt, true);         // Eq. 3-59d: the half-step stress is rotated
         s.drift(0.5 * dt);     // x^{n+1} = x^{n+1/2} + dt/2 v^{n+1} (trapezoidal in v)
     }
-    int evaluationsPerStep() const override { return 2; }
 };
 
 } // namespace sgf
