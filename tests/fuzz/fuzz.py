@@ -49,7 +49,7 @@ Usage
     tests/fuzz/fuzz.py --seed 7 --show 17         print trial 17's mutation, run nothing
     tests/fuzz/fuzz.py --only 'granularColumn2D/*' --time-limit 120
     tests/fuzz/fuzz.py --list                     the seed corpus and the cases
-    tests/fuzz/fuzz.py --input granularColumn2D/system/resolution=my.txt
+    tests/fuzz/fuzz.py --input granularColumn2D/system/setParticlesDict=my.txt
                                                   one run with my.txt in place of that seed (a
                                                   hand-made or minimised reproducer)
 
@@ -109,9 +109,9 @@ CLASSES = ('ok', 'error', 'vague', 'slow', 'CRASH', 'HANG', 'OOM', 'SILENT', 'sk
 # shipped one where that is already the coarsest), as substitutions applied to the case's files
 # unless that file is the mutated one. A case that is not listed runs as shipped.
 COARSE = {
-    'granularColumn2D': {'system/resolution': [(r'(?m)^dx\s[^\n]*', 'dx 5;')]},          # -sweep 5 mm
-    'rectangularColumn/threeD': {'system/resolution': [(r'(?m)^dx\s[^\n]*', 'dx 5;')]},  # -sweep 5 mm
-    'rectangularColumn/twoD': {'system/resolution': [(r'(?m)^dx\s[^\n]*', 'dx 4;')]},    # -sweep 4 mm
+    'granularColumn2D': {'system/setParticlesDict': [(r'(?m)^dx\s[^\n]*', 'dx 5;')]},    # -sweep 5 mm
+    'rectangularColumn/threeD': {'system/setParticlesDict': [(r'(?m)^dx\s[^\n]*', 'dx 5;')]},  # -sweep 5 mm
+    'rectangularColumn/twoD': {'system/setParticlesDict': [(r'(?m)^dx\s[^\n]*', 'dx 4;')]},    # -sweep 4 mm
     'cantileverBeam': {'system/resolution': [(r'(?m)^dx\s[^\n]*', 'dx 0.02;')]},        # -sweep 2 cm
     'axisymmetricColumn/base': {'system/column': [(r'(?m)^dx\s[^\n]*', 'dx  20;')]},    # -sweep 20 mm
     'stripFooting': {},               # dx 0.122 shipped: the coarsest of -sweep
@@ -443,7 +443,7 @@ PINNED = [
     ('granularColumn2D/system/controlDict', 'deltaT 1e-300 with adjustTimeStep no',
      lambda b: _sub(rb'^adjustTimeStep .*$', b'adjustTimeStep no;')(_sub(rb'^deltaT .*$', b'deltaT 1e-300;')(b))),
     ('granularColumn2D/system/controlDict', 'maxDeltaT 1e-300', _sub(rb'^maxDeltaT .*$', b'maxDeltaT 1e-300;')),
-    ('granularColumn2D/system/resolution', 'dx 1e-9', _sub(rb'^dx .*$', b'dx 1e-9;')),
+    ('granularColumn2D/system/setParticlesDict', 'dx 1e-9', _sub(rb'^dx .*$', b'dx 1e-9;')),
     ('granularColumn2D/system/setParticlesDict', '#include "/dev/zero"',
      lambda b: b + b'\n#include "/dev/zero"\n'),
     ('granularColumn2D/constant/cloudProperties', 'self-include #include "cloudProperties"',
