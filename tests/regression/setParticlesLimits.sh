@@ -29,12 +29,12 @@ setParticles > log.default 2>&1 || fail "the tutorial does not set up: $(tail -n
 grep -i warning log.default && fail "the tutorial gives a warning"
 
 echo "dx 1e-9;" > system/resolution
-expectError spacing "system/setParticlesDict:29: keyword 'blocks': the blocks make 2e+22 lattice points" \
+expectError spacing "system/setParticlesDict:30: keyword 'blocks': the blocks make 2e+22 lattice points" \
     "200000000000 x 100000000000 cells of 1e-12 m" "bytes in setParticles" "more than the limit of" "'maxParticles N;'"
 
 echo "dx 2.5;" > system/resolution
 sed -i 's/^L .*/L               2147483648;/' system/setParticlesDict
-expectError length "system/setParticlesDict:29: keyword 'blocks'" "858993459 x 40 cells of 0.0025 m" "17.2 TB"
+expectError length "system/setParticlesDict:30: keyword 'blocks'" "858993459 x 40 cells of 0.0025 m" "17.2 TB"
 
 cp setParticlesDict.orig system/setParticlesDict
 echo "maxParticles 3000;" >> system/setParticlesDict

@@ -23,7 +23,9 @@ STUDY = {'threeD': 0.139, 'twoD': 0.175}
 
 
 def spacing(case):
-    return float(re.search(r'dx\s+([0-9.eE+-]+)', open(os.path.join(case, 'system/resolution')).read()).group(1)) * 1e-3
+    """The particle spacing [m] that setParticles recorded with the particles."""
+    text = open(os.path.join(case, '0/uniform/lagrangian/soil/cloudProperties')).read()
+    return float(re.search(r'particleSpacing\s+([0-9.eE+-]+)', text).group(1))
 
 
 def front(case):
