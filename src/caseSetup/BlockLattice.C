@@ -16,16 +16,15 @@ namespace sgf::caseSetupDetail {
 namespace {
 
 struct Block {
-    std::vector<long> verts;     ///< 8 vertex labels
-    std::string zone;            ///< "" = no zone
-    long n[3] = {0, 0, 0};       ///< divisions (0 = from the spacing)
+    std::vector<long> verts; ///< 8 vertex labels
+    std::string zone; ///< "" = no zone
+    long n[3] = {0, 0, 0}; ///< divisions (0 = from the spacing)
     bool hasDivisions = false;
-    SourcePos pos;               ///< of the `hex` word
-    std::string text;            ///< "hex (0 1 2 3 4 5 6 7) column" for messages
+    SourcePos pos; ///< of the `hex` word
+    std::string text; ///< "hex (0 1 2 3 4 5 6 7) column" for messages
 };
 
-constexpr int kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                               {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+constexpr int kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
 
 /// Token cursor over the `blocks` entry.
 class BlockParser {
@@ -41,8 +40,9 @@ public:
         expectPunct(')', "')' closing the list of blocks");
         if (i_ != t_.size()) fail(i_, "nothing after the list of blocks");
         if (declared >= 0 && declared != static_cast<long>(out.size()))
-            fail(0, "wrong list length: the list says " + std::to_string(declared) + " blocks, found " +
-                        std::to_string(out.size()));
+            fail(0,
+                 "wrong list length: the list says " + std::to_string(declared) + " blocks, found " +
+                     std::to_string(out.size()));
         if (out.empty()) fail(0, "the list of blocks is empty");
         return out;
     }
@@ -82,17 +82,15 @@ private:
         Block b;
         const std::size_t first = i_;
         const std::string nth = "block " + std::to_string(k);
-        if (i_ >= t_.size() || !t_[i_].isWord())
-            fail(i_, "expected 'hex' starting " + nth + ", found " + found(i_));
-        if (t_[i_].text != "hex")
-            fail(i_, nth + ": only 'hex' blocks are supported, found " + found(i_));
+        if (i_ >= t_.size() || !t_[i_].isWord()) fail(i_, "expected 'hex' starting " + nth + ", found " + found(i_));
+        if (t_[i_].text != "hex") fail(i_, nth + ": only 'hex' blocks are supported, found " + found(i_));
         b.pos = t_[i_].pos;
         ++i_;
         const std::size_t at = i_;
         b.verts = integers("the vertex labels of " + nth);
         if (b.verts.size() != 8)
-            fail(at, "wrong list length: " + nth + ": hex needs 8 vertex labels, found " +
-                         std::to_string(b.verts.size()));
+            fail(at,
+                 "wrong list length: " + nth + ": hex needs 8 vertex labels, found " + std::to_string(b.verts.size()));
         if (i_ < t_.size() && t_[i_].isWord() && t_[i_].text != "hex" && t_[i_].text != "simpleGrading" &&
             t_[i_].text != "edgeGrading")
             b.zone = t_[i_++].text;
@@ -100,8 +98,9 @@ private:
             const std::size_t dv = i_;
             const auto n = integers("the divisions (nx ny nz) of " + nth);
             if (n.size() != 3)
-                fail(dv, "wrong list length: " + nth + ": divisions need 3 numbers (nx ny nz), found " +
-                             std::to_string(n.size()));
+                fail(dv,
+                     "wrong list length: " + nth + ": divisions need 3 numbers (nx ny nz), found " +
+                         std::to_string(n.size()));
             for (int c = 0; c < 3; ++c) {
                 if (n[c] < 1) fail(dv, nth + ": divisions must be >= 1, found " + std::to_string(n[c]));
                 b.n[c] = n[c];
@@ -109,7 +108,8 @@ private:
             b.hasDivisions = true;
         }
         if (i_ < t_.size() && t_[i_].isWord() && t_[i_].text == "edgeGrading")
-            fail(i_, nth + ": edgeGrading is not supported: particles need a uniform lattice (use simpleGrading (1 1 1))");
+            fail(i_,
+                 nth + ": edgeGrading is not supported: particles need a uniform lattice (use simpleGrading (1 1 1))");
         if (i_ < t_.size() && t_[i_].isWord() && t_[i_].text == "simpleGrading") {
             ++i_;
             const std::size_t g = i_;
@@ -117,15 +117,19 @@ private:
             int count = 0;
             while (i_ < t_.size() && !t_[i_].isPunct(')')) {
                 if (!t_[i_].isNumber() || t_[i_].number != 1.0)
-                    fail(i_, nth + ": only simpleGrading (1 1 1) is allowed (particles need a uniform "
-                                   "lattice), found " + found(i_));
+                    fail(i_,
+                         nth +
+                             ": only simpleGrading (1 1 1) is allowed (particles need a uniform "
+                             "lattice), found " +
+                             found(i_));
                 ++i_;
                 ++count;
             }
             expectPunct(')', "')' closing the simpleGrading of " + nth);
             if (count != 3) fail(g, "wrong list length: simpleGrading needs 3 numbers, found " + std::to_string(count));
         }
-        for (std::size_t j = first; j < i_; ++j) b.text += (j > first && !t_[j].isPunct(')') && !t_[j - 1].isPunct('(') ? " " : "") + t_[j].text;
+        for (std::size_t j = first; j < i_; ++j)
+            b.text += (j > first && !t_[j].isPunct(')') && !t_[j - 1].isPunct('(') ? " " : "") + t_[j].text;
         return b;
     }
 };
@@ -173,8 +177,7 @@ struct BlockMap {
                 for (int c = 0; c < nz; ++c) {
                     double q[3];
                     const int sg[3] = {a, b, c};
-                    for (int e = 0; e < 3; ++e)
-                        q[e] = 0.5 * (lo[e] + hi[e]) + (sg[e] ? gp : -gp) * (hi[e] - lo[e]);
+                    for (int e = 0; e < 3; ++e) q[e] = 0.5 * (lo[e] + hi[e]) + (sg[e] ? gp : -gp) * (hi[e] - lo[e]);
                     s += det(q[0], q[1], q[2]);
                 }
         double h = (hi[0] - lo[0]) * (hi[1] - lo[1]) / (dim == 3 ? 8.0 : 4.0);
@@ -183,9 +186,8 @@ struct BlockMap {
     }
 };
 
-const int kEdges3[3][4][2] = {{{0, 1}, {3, 2}, {7, 6}, {4, 5}},
-                              {{0, 3}, {1, 2}, {5, 6}, {4, 7}},
-                              {{0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+const int kEdges3[3][4][2] = {
+    {{0, 1}, {3, 2}, {7, 6}, {4, 5}}, {{0, 3}, {1, 2}, {5, 6}, {4, 7}}, {{0, 4}, {1, 5}, {2, 6}, {3, 7}}};
 const char* kDir = "xyz";
 
 /// A whole number as written (no exponent up to 1e15).
@@ -231,16 +233,23 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
         if (!(minDet > 0)) {
             const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
             const double vol = m.volume(lo, hi);
-            failAt(b.pos, "blocks", d.scope(),
-                   nth + " is " + (vol < 0 ? "inverted: its " + std::string(dim == 3 ? "volume" : "area") +
-                                                 " is negative (" + num(vol) + (dim == 3 ? " m^3)" : " m^2)")
-                                           : std::string("degenerate or twisted: its Jacobian is <= 0 at a corner")) +
-                       ". Vertex order " + [&] { std::string s; for (long v : b.verts) s += std::to_string(v) + " "; return s; }() +
-                       "must follow blockMesh's convention: " +
-                       (dim == 3 ? "0 1 2 3 is the bottom face counter-clockwise seen from above (from 4 5 6 7), "
-                                   "and 4 5 6 7 the top face in the same order"
-                                 : "0 1 2 3 counter-clockwise seen from +z (4 5 6 7 the same points at the other z)") +
-                       "; e.g. swap the order of the face (0 3 2 1 -> 0 1 2 3)");
+            failAt(
+                b.pos, "blocks", d.scope(),
+                nth + " is " +
+                    (vol < 0 ? "inverted: its " + std::string(dim == 3 ? "volume" : "area") + " is negative (" +
+                             num(vol) + (dim == 3 ? " m^3)" : " m^2)")
+                             : std::string("degenerate or twisted: its Jacobian is <= 0 at a corner")) +
+                    ". Vertex order " +
+                    [&] {
+                        std::string s;
+                        for (long v : b.verts) s += std::to_string(v) + " ";
+                        return s;
+                    }() +
+                    "must follow blockMesh's convention: " +
+                    (dim == 3 ? "0 1 2 3 is the bottom face counter-clockwise seen from above (from 4 5 6 7), "
+                                "and 4 5 6 7 the top face in the same order"
+                              : "0 1 2 3 counter-clockwise seen from +z (4 5 6 7 the same points at the other z)") +
+                    "; e.g. swap the order of the face (0 3 2 1 -> 0 1 2 3)");
         }
         // spacing: every edge / its divisions must be dx
         std::array<double, 3> n{1, 1, 1};
@@ -251,7 +260,7 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                 if (dim == 2) diff.z = 0;
                 const double len = mag(diff);
                 const std::string edge = "edge " + std::to_string(b.verts[a]) + "-" + std::to_string(b.verts[bb]) +
-                                         " (" + kDir[e] + " direction of the block, " + num(len) + " m)";
+                    " (" + kDir[e] + " direction of the block, " + num(len) + " m)";
                 double ne;
                 if (b.hasDivisions) {
                     ne = b.n[e];
@@ -265,7 +274,8 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                                nth + ": " + edge + " is not a multiple of particleSpacing " + num(dx) + " m (" +
                                    num(len / dx) + " spacings): move the vertices or change particleSpacing");
                 }
-                if (q == 0) n[e] = ne;
+                if (q == 0)
+                    n[e] = ne;
                 else if (ne != n[e] && !b.hasDivisions)
                     failAt(b.pos, "blocks", d.scope(),
                            nth + ": opposite edges in the " + kDir[e] + " direction differ in length (" + edge + ")");
@@ -274,16 +284,18 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
                     dx = h;
                     dxFrom = "block " + std::to_string(k) + ", " + edge + " / " + whole(ne);
                 } else if (std::abs(h - dx) > 1e-6 * dx) {
-                    failAt(b.pos, "blocks", d.scope(),
-                           nth + ": the spacing along " + edge + " is " + num(h) + " m (" + num(len) + " / " +
-                               whole(ne) + ") but the particle spacing is " + num(dx) + " m (" + dxFrom +
-                               "): particles need one spacing in every direction and every block; change the divisions" +
-                               (spacing > 0 ? "" : " or give particleSpacing"));
+                    failAt(
+                        b.pos, "blocks", d.scope(),
+                        nth + ": the spacing along " + edge + " is " + num(h) + " m (" + num(len) + " / " + whole(ne) +
+                            ") but the particle spacing is " + num(dx) + " m (" + dxFrom +
+                            "): particles need one spacing in every direction and every block; change the divisions" +
+                            (spacing > 0 ? "" : " or give particleSpacing"));
                 }
             }
         }
         if (dim == 2 && b.hasDivisions && b.n[2] != 1)
-            failAt(b.pos, "blocks", d.scope(), nth + ": in 2-D the divisions in z must be 1, found " + std::to_string(b.n[2]));
+            failAt(b.pos, "blocks", d.scope(),
+                   nth + ": in 2-D the divisions in z must be 1, found " + std::to_string(b.n[2]));
         maps.push_back(m);
         divs.push_back(n);
         // zone
@@ -306,14 +318,18 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
     for (std::size_t k = 0; k < blocks.size(); ++k) {
         const double nk = divs[k][0] * divs[k][1] * (dim == 3 ? divs[k][2] : 1.0);
         total += nk;
-        if (!(nk <= most)) { most = nk; big = k; }
+        if (!(nk <= most)) {
+            most = nk;
+            big = k;
+        }
     }
     {
         const auto& n = divs[big];
-        const std::string msg = budget.add(
-            total, "the blocks make " + num(total) + " lattice points (block " + std::to_string(big) + " (" +
-                       blocks[big].text + "): " + whole(n[0]) + " x " + whole(n[1]) +
-                       (dim == 3 ? " x " + whole(n[2]) : std::string()) + " cells of " + num(dx) + " m)");
+        const std::string msg =
+            budget.add(total,
+                       "the blocks make " + num(total) + " lattice points (block " + std::to_string(big) + " (" +
+                           blocks[big].text + "): " + whole(n[0]) + " x " + whole(n[1]) +
+                           (dim == 3 ? " x " + whole(n[2]) : std::string()) + " cells of " + num(dx) + " m)");
         if (!msg.empty()) failAt(blocks[big].pos, "blocks", d.scope(), msg);
     }
     // particles

@@ -12,8 +12,7 @@ namespace sgf {
 namespace caseSetupDetail {
 
 void failAt(const SourcePos& pos, const std::string& key, const std::string& scope, const std::string& msg) {
-    throw InputError(pos.str() + ": keyword '" + key + "'" + (scope.empty() ? "" : " in '" + scope + "'") + ": " +
-                     msg);
+    throw InputError(pos.str() + ": keyword '" + key + "'" + (scope.empty() ? "" : " in '" + scope + "'") + ": " + msg);
 }
 
 std::string num(double v) {
@@ -45,16 +44,16 @@ int indexOf(std::vector<std::string>& names, const std::string& n) {
 } // namespace
 
 ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
-    d.checkKeywordsAllowingVariables({"convertToMeters", "scale", "dimension", "particleSpacing", "vertices", "blocks", "edges",
-                     "boundary", "patches", "defaultPatch", "mergePatchPairs", "materials", "defaultMaterial",
-                     "density", "initialStress", "regions", "walls", "maxParticles"});
+    d.checkKeywordsAllowingVariables({"convertToMeters", "scale", "dimension", "particleSpacing", "vertices", "blocks",
+                                      "edges", "boundary", "patches", "defaultPatch", "mergePatchPairs", "materials",
+                                      "defaultMaterial", "density", "initialStress", "regions", "walls",
+                                      "maxParticles"});
     ParticleSetup s;
     s.fromMesh = opt.fromMesh;
     if (!d.found("dimension")) d.error("", "keyword 'dimension' is missing: 2 (plane strain, x-y) or 3");
     s.dim = d.get<int>("dimension");
     if (s.dim != 2 && s.dim != 3) d.error("dimension", "expected 2 (plane strain, x-y) or 3");
-    if (d.found("convertToMeters") && d.found("scale"))
-        d.error("scale", "give convertToMeters or scale, not both");
+    if (d.found("convertToMeters") && d.found("scale")) d.error("scale", "give convertToMeters or scale, not both");
     const std::string scaleKey = d.found("scale") ? "scale" : "convertToMeters";
     const double scale = d.getOrDefault<double>(scaleKey, 1.0);
     if (!(scale > 0)) d.error(scaleKey, "expected a positive factor");
@@ -66,7 +65,7 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     if (d.found("edges")) {
         const TokenList& t = d.stream("edges");
         const bool empty = (t.size() == 2 && t[0].isPunct('(') && t[1].isPunct(')')) ||
-                           (t.size() == 3 && t[0].isNumber() && t[0].number == 0);
+            (t.size() == 3 && t[0].isNumber() && t[0].number == 0);
         if (!empty) d.error("edges", "curved edges are not supported: particles need straight blocks (use edges ();)");
     }
 
@@ -74,7 +73,8 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     Candidates c = opt.fromMesh ? meshCandidates(opt.caseDir, d, s.dim, scale, spacing, s.notes)
                                 : buildBlockLattice(d, s.dim, scale, spacing, budget);
     if (opt.fromMesh) {
-        const std::string msg = budget.add(double(c.size()), "constant/polyMesh has " + std::to_string(c.size()) + " cells");
+        const std::string msg =
+            budget.add(double(c.size()), "constant/polyMesh has " + std::to_string(c.size()) + " cells");
         if (!msg.empty()) d.error("", msg);
     }
     s.dx = c.dx;
@@ -83,8 +83,9 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
 
     // zones -> materials
     if (!d.found("materials"))
-        d.error("", "keyword 'materials' is missing: give each zone a material, e.g. materials { " +
-                        (c.zoneNames.empty() ? std::string("zone") : c.zoneNames[0]) + " sand; }");
+        d.error("",
+                "keyword 'materials' is missing: give each zone a material, e.g. materials { " +
+                    (c.zoneNames.empty() ? std::string("zone") : c.zoneNames[0]) + " sand; }");
     const Dictionary& md = d.subDict("materials");
     std::vector<std::string> all; // every material named, in order
     std::vector<int> zoneMat(c.zoneNames.size(), -1);
@@ -94,25 +95,28 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
             const std::string best = closestMatch(k, c.zoneNames);
             std::string zones;
             for (const auto& z : c.zoneNames) zones += (zones.empty() ? "" : ", ") + z;
-            md.error(k, "'" + k + "' is not a zone of the " + c.what + "s" +
-                            (best.empty() ? "" : "; did you mean '" + best + "'?") +
-                            " Zones: " + (zones.empty() ? std::string("none") : zones));
+            md.error(k,
+                     "'" + k + "' is not a zone of the " + c.what + "s" +
+                         (best.empty() ? "" : "; did you mean '" + best + "'?") +
+                         " Zones: " + (zones.empty() ? std::string("none") : zones));
         }
         if (md.isDict(k)) md.error(k, "expected 'zone material;', e.g. '" + k + " sand;'");
         zoneMat[it - c.zoneNames.begin()] = indexOf(all, md.get<std::string>(k));
     }
     for (std::size_t z = 0; z < c.zoneNames.size(); ++z)
         if (zoneMat[z] < 0)
-            md.error("", "zone '" + c.zoneNames[z] + "'" + zoneWhere(c, static_cast<int>(z)) +
-                             " has no material: add '" + c.zoneNames[z] + " <material>;' to materials");
+            md.error("",
+                     "zone '" + c.zoneNames[z] + "'" + zoneWhere(c, static_cast<int>(z)) + " has no material: add '" +
+                         c.zoneNames[z] + " <material>;' to materials");
     int defaultMat = -1;
     if (d.found("defaultMaterial")) defaultMat = indexOf(all, d.get<std::string>("defaultMaterial"));
     long unzoned = 0;
     for (int z : c.zone) unzoned += z < 0;
     if (unzoned > 0 && defaultMat < 0)
-        d.error("materials", std::to_string(unzoned) + " " + c.what + (opt.fromMesh ? "s" : " particles") +
-                                 " are in no zone" + (opt.fromMesh ? " (cellZone)" : " (a block without a zone name)") +
-                                 ": name the zone or give them a material with 'defaultMaterial sand;'");
+        d.error("materials",
+                std::to_string(unzoned) + " " + c.what + (opt.fromMesh ? "s" : " particles") + " are in no zone" +
+                    (opt.fromMesh ? " (cellZone)" : " (a block without a zone name)") +
+                    ": name the zone or give them a material with 'defaultMaterial sand;'");
 
     // regions
     const RegionResult rr = applyRegions(d, c, s.dim, scale, budget);
@@ -129,8 +133,10 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
     }
     s.notes.insert(s.notes.end(), rr.notes.begin(), rr.notes.end());
     if (kept == 0)
-        d.error(d.found("regions") ? "regions" : "", "no soil particles are left (" + std::to_string(c.size()) +
-                                                         (opt.fromMesh ? " cells" : " lattice points") + (d.found("regions") ? ", all deleted by the regions)" : ")"));
+        d.error(d.found("regions") ? "regions" : "",
+                "no soil particles are left (" + std::to_string(c.size()) +
+                    (opt.fromMesh ? " cells" : " lattice points") +
+                    (d.found("regions") ? ", all deleted by the regions)" : ")"));
 
     // material index order: as named (zones, defaultMaterial, regions); unused ones dropped
     std::vector<int> newIndex(all.size(), -1);
@@ -162,8 +168,9 @@ ParticleSetup buildParticleSetup(const Dictionary& d, const SetupOptions& opt) {
             } else if (dens) {
                 dens->error("", "no density for material '" + m + "': add '" + m + " 2650;' (kg/m^3)");
             } else {
-                d.error("", "keyword 'density' is missing: give the density of each material, e.g. density { " + m +
-                                " 2650; } (kg/m^3)");
+                d.error("",
+                        "keyword 'density' is missing: give the density of each material, e.g. density { " + m +
+                            " 2650; } (kg/m^3)");
             }
         }
         s.materialDensity.push_back(rho);

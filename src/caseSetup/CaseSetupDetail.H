@@ -33,10 +33,10 @@ double machineMemoryBytes();
 /// The most particles (soil and walls) one setup may make, and those counted so far. Each part
 /// counts what it will make (an upper bound) before it allocates it.
 struct ParticleBudget {
-    double limit = 0;      ///< particles
+    double limit = 0; ///< particles
     std::string limitText; ///< where the limit comes from, for messages
     bool userLimit = false;
-    double used = 0;       ///< particles counted so far
+    double used = 0; ///< particles counted so far
     /// Count n more particles that `what` ("the blocks make ...") makes. Returns the error
     /// message when the total passes the limit or n is not a count, else "".
     std::string add(double n, const std::string& what);
@@ -48,15 +48,15 @@ ParticleBudget particleBudget(const Dictionary& d);
 /// Particles before regions: one per lattice point (block cell) or mesh cell.
 struct Candidates {
     std::vector<Vec3> x;
-    std::vector<double> volume;   ///< cell volume [m^3] (2-D: area [m^2] times 1 m)
-    std::vector<int> zone;        ///< index into zoneNames, -1 = no zone
-    std::vector<int> source;      ///< block index (blocks) or cell index (mesh)
+    std::vector<double> volume; ///< cell volume [m^3] (2-D: area [m^2] times 1 m)
+    std::vector<int> zone; ///< index into zoneNames, -1 = no zone
+    std::vector<int> source; ///< block index (blocks) or cell index (mesh)
     std::vector<std::string> zoneNames;
     std::vector<SourcePos> zonePos; ///< where each zone was named (blocks), for messages
-    double dx = 0;                ///< particle spacing [m]
-    Vec3 latticeRef;              ///< one lattice point (walls line up with it)
-    Vec3 domainLo, domainHi;      ///< bounding box of the blocks' vertices or the mesh's points (2-D: z = 0)
-    std::string what;             ///< "block" or "cell" (for messages)
+    double dx = 0; ///< particle spacing [m]
+    Vec3 latticeRef; ///< one lattice point (walls line up with it)
+    Vec3 domainLo, domainHi; ///< bounding box of the blocks' vertices or the mesh's points (2-D: z = 0)
+    std::string what; ///< "block" or "cell" (for messages)
     std::size_t size() const { return x.size(); }
 };
 
@@ -70,24 +70,24 @@ Candidates buildBlockLattice(const Dictionary& d, int dim, double scale, double 
 struct PolyMeshCells {
     std::vector<Vec3> centre;
     std::vector<double> volume;
-    std::vector<int> zone;              ///< -1 = in no cellZone
+    std::vector<int> zone; ///< -1 = in no cellZone
     std::vector<std::string> zoneNames;
-    Vec3 lo, hi;                        ///< bounding box of the points
+    Vec3 lo, hi; ///< bounding box of the points
 };
 /// Read the ascii files of <case>/constant/polyMesh (points, faces, owner, neighbour,
 /// cellZones if present); cell centres and volumes by the face-pyramid method.
 PolyMeshCells readPolyMeshCells(const std::filesystem::path& polyMeshDir);
 /// Candidates from the mesh cells (2-D: z = 0, volume = area * 1 m).
-Candidates meshCandidates(const std::filesystem::path& caseDir, const Dictionary& d, int dim,
-                          double scale, double spacing, std::vector<std::string>& notes);
+Candidates meshCandidates(const std::filesystem::path& caseDir, const Dictionary& d, int dim, double scale,
+                          double spacing, std::vector<std::string>& notes);
 
 // ---- Regions.C ----
 /// Per-candidate outcome of the regions.
 struct RegionResult {
     std::vector<char> keep;
-    std::vector<int> material;  ///< index into materialNames (-1: the zone's)
+    std::vector<int> material; ///< index into materialNames (-1: the zone's)
     std::vector<Vec3> U;
-    std::vector<int> wall;      ///< index into wallNames for lattice points made wall particles (-1: none)
+    std::vector<int> wall; ///< index into wallNames for lattice points made wall particles (-1: none)
     /// Unit normal into the soil and distance to the region's surface of each wall particle
     /// (lattice points, then per extra wall); zero for a polygon (no surface computed).
     std::vector<Vec3> wallNormal;
@@ -99,7 +99,7 @@ struct RegionResult {
     std::vector<Vec3> extraWallX;
     std::vector<double> extraWallVolume;
     std::vector<int> extraWall;
-    std::vector<std::string> wallNames;     ///< walls made by regions (action wall <name>), in order
+    std::vector<std::string> wallNames; ///< walls made by regions (action wall <name>), in order
     std::vector<std::string> materialNames; ///< materials named by regions, in order
     /// A line per region: "region 0 (box) delete: 120 particles", or a warning naming the
     /// region and its line when it selects no particle (it may be meant: not an error).
@@ -112,14 +112,14 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
 
 /// Sub-dictionaries of a list entry `key ( word { ... } word { ... } )`, each
 /// with its entries' real file positions; `types` receives the words.
-std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key,
-                                 std::vector<std::string>& types, std::vector<SourcePos>& typePos);
+std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key, std::vector<std::string>& types,
+                                 std::vector<SourcePos>& typePos);
 
 // ---- Walls.C ----
 /// Wall particles of `walls { ... }` (d may lack it: no walls); each wall counts its particles
 /// in `budget` before it makes them.
-void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& lattice,
-                double defaultDensity, ParticleBudget& budget, ParticleSetup& s);
+void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& lattice, double defaultDensity,
+                ParticleBudget& budget, ParticleSetup& s);
 
 // ---- InitialStress.C ----
 /// sigma of the soil particles from `initialStress` (zero when absent).

@@ -26,9 +26,7 @@ long meshCells(const fs::path& polyMesh) {
         const auto p = it->second.find("nCells:");
         if (p == std::string::npos) return -1;
         return std::atol(it->second.c_str() + p + 7);
-    } catch (const std::exception&) {
-        return -1;
-    }
+    } catch (const std::exception&) { return -1; }
 }
 
 } // namespace
@@ -59,9 +57,9 @@ void checkStartFolderReplaceable(const fs::path& caseDir, const std::string& tim
         }
     if (n == 0) return;
     throw InputError("setParticles: the start folder " + (caseDir / timeName).string() + " exists and " +
-                     std::to_string(n) + " later time folder" + (n > 1 ? "s hold" : " holds") + " results (" +
-                     later + (n > 5 ? ", ..." : "") + "): nothing was written. Use -overwrite to replace " +
-                     timeName + " (the later folders are kept), or remove them first");
+                     std::to_string(n) + " later time folder" + (n > 1 ? "s hold" : " holds") + " results (" + later +
+                     (n > 5 ? ", ..." : "") + "): nothing was written. Use -overwrite to replace " + timeName +
+                     " (the later folders are kept), or remove them first");
 }
 
 WriteReport writeParticleSetup(const ParticleSetup& s, const fs::path& caseDir, const WriteOptions& opt) {
@@ -92,7 +90,8 @@ WriteReport writeParticleSetup(const ParticleSetup& s, const fs::path& caseDir, 
         r.notes.push_back("constant/polyMesh: one-cell box " + caseSetupDetail::str(box.first) + " " +
                           caseSetupDetail::str(box.second) + " enclosing the particles");
     } else {
-        r.notes.push_back("constant/polyMesh kept" + (cells > 0 ? " (" + std::to_string(cells) + " cells)" : std::string()) +
+        r.notes.push_back("constant/polyMesh kept" +
+                          (cells > 0 ? " (" + std::to_string(cells) + " cells)" : std::string()) +
                           (s.fromMesh ? ": the mesh the particles were made from encloses the soil"
                                       : ": it is not setParticles' one-cell box") +
                           "; sphGeoFoam replaces it by the particles' bounding box when it writes");

@@ -32,8 +32,10 @@ void initialStress(const Dictionary& d, const std::filesystem::path& caseDir, Pa
                 gFrom = cp.string();
             }
         }
-        if (!have) is.error("", "keyword 'gravity' is missing (e.g. gravity (0 -9.81 0); it may also come from "
-                                "constant/cloudProperties)");
+        if (!have)
+            is.error("",
+                     "keyword 'gravity' is missing (e.g. gravity (0 -9.81 0); it may also come from "
+                     "constant/cloudProperties)");
     }
     if (!(mag(g) > 0)) is.error(is.found("gravity") ? "gravity" : "", "gravity is zero: no geostatic stress");
     if (s.dim == 2 && g.z != 0) is.error(is.found("gravity") ? "gravity" : "", "a 2-D case needs gravity.z = 0");
@@ -67,9 +69,10 @@ void initialStress(const Dictionary& d, const std::filesystem::path& caseDir, Pa
     const bool given = is.found("surface");
     const double surface = given ? is.get<double>("surface") : 0;
     if (given && surface < hmax - 1e-9 * std::max(1.0, std::abs(hmax)))
-        is.error("surface", "the surface (" + num(surface) + " m along -gravity) is below the highest particle (" +
-                                num(hmax) + " m): particles above it would be in tension. 'surface' is in metres "
-                                "(not scaled by convertToMeters); leave it out to use the top of each column");
+        is.error("surface",
+                 "the surface (" + num(surface) + " m along -gravity) is below the highest particle (" + num(hmax) +
+                     " m): particles above it would be in tension. 'surface' is in metres "
+                     "(not scaled by convertToMeters); leave it out to use the top of each column");
 
     // columns: particles on the same lattice line along gravity
     const Vec3 x0 = s.soil.x.front();

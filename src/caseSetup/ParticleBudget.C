@@ -23,8 +23,10 @@ std::string bytesText(double b) {
         ++u;
     }
     char s[48];
-    if (b >= 1000) std::snprintf(s, sizeof s, "%.2g bytes", b * 1e15);
-    else std::snprintf(s, sizeof s, u ? "%.3g %s" : "%.0f %s", b, units[u]);
+    if (b >= 1000)
+        std::snprintf(s, sizeof s, "%.2g bytes", b * 1e15);
+    else
+        std::snprintf(s, sizeof s, u ? "%.3g %s" : "%.0f %s", b, units[u]);
     return s;
 }
 
@@ -53,8 +55,9 @@ ParticleBudget particleBudget(const Dictionary& d) {
     if (d.found("maxParticles")) {
         const double m = d.get<double>("maxParticles");
         if (!(m >= 1 && m <= INT_MAX))
-            d.error("maxParticles", "expected a number of particles from 1 to " + std::to_string(INT_MAX) +
-                                        " (the solver numbers particles with 32-bit integers), found " + num(m));
+            d.error("maxParticles",
+                    "expected a number of particles from 1 to " + std::to_string(INT_MAX) +
+                        " (the solver numbers particles with 32-bit integers), found " + num(m));
         b.limit = std::floor(m);
         b.limitText = "maxParticles at " + d.keyPos("maxParticles").str();
         b.userLimit = true;
@@ -64,7 +67,7 @@ ParticleBudget particleBudget(const Dictionary& d) {
     b.limit = std::min(std::floor(mem / kSetupBytesPerParticle), double(INT_MAX));
     b.limitText = b.limit == INT_MAX ? "the solver numbers particles with 32-bit integers"
                                      : "the " + bytesText(mem) + " of memory of this machine at " +
-                                           std::to_string(kSetupBytesPerParticle) + " bytes each";
+            std::to_string(kSetupBytesPerParticle) + " bytes each";
     if (!(b.limit >= 1)) { // no memory size known: only the 32-bit limit
         b.limit = INT_MAX;
         b.limitText = "the solver numbers particles with 32-bit integers";
@@ -84,10 +87,10 @@ std::string ParticleBudget::add(double n, const std::string& what) {
     }
     const std::string each = std::to_string(kSetupBytesPerParticle) + " bytes each";
     return what + (used > 0 ? "; with the " + num(used) + " particles counted before, " : ". ") + num(total) +
-           " particles need about " + bytesText(total * kSetupBytesPerParticle) + " in setParticles (" + each +
-           "; the solver needs up to " + std::to_string(kSolverBytesPerParticle) +
-           " bytes each): more than the limit of " + std::to_string(static_cast<long long>(limit)) + " particles (" +
-           limitText + ")." + hint;
+        " particles need about " + bytesText(total * kSetupBytesPerParticle) + " in setParticles (" + each +
+        "; the solver needs up to " + std::to_string(kSolverBytesPerParticle) +
+        " bytes each): more than the limit of " + std::to_string(static_cast<long long>(limit)) + " particles (" +
+        limitText + ")." + hint;
 }
 
 } // namespace sgf::caseSetupDetail

@@ -24,7 +24,8 @@ public:
             fs::path gz = p;
             gz += ".gz";
             if (fs::exists(gz))
-                throw InputError(gz.string() + ": compressed polyMesh files are not supported: set "
+                throw InputError(gz.string() +
+                                 ": compressed polyMesh files are not supported: set "
                                  "writeCompression off in system/controlDict and run blockMesh again");
             throw InputError(name_ + ": cannot open the file (run blockMesh first?)");
         }
@@ -41,8 +42,7 @@ public:
         return pos_ < buf_.size() ? static_cast<unsigned char>(buf_[pos_]) : -1;
     }
     void expect(char c) {
-        if (peek() != static_cast<unsigned char>(c))
-            fail(std::string("expected '") + c + "', found " + found());
+        if (peek() != static_cast<unsigned char>(c)) fail(std::string("expected '") + c + "', found " + found());
         ++pos_;
     }
     std::string word() {
@@ -99,8 +99,11 @@ private:
     void ws() {
         while (pos_ < buf_.size()) {
             const char c = buf_[pos_];
-            if (c == '\n') { ++line_; ++pos_; }
-            else if (std::isspace(static_cast<unsigned char>(c))) ++pos_;
+            if (c == '\n') {
+                ++line_;
+                ++pos_;
+            } else if (std::isspace(static_cast<unsigned char>(c)))
+                ++pos_;
             else if (c == '/' && pos_ + 1 < buf_.size() && buf_[pos_ + 1] == '/') {
                 while (pos_ < buf_.size() && buf_[pos_] != '\n') ++pos_;
             } else if (c == '/' && pos_ + 1 < buf_.size() && buf_[pos_ + 1] == '*') {
@@ -108,7 +111,8 @@ private:
                 if (e == std::string::npos) fail("unterminated comment");
                 line_ += static_cast<int>(std::count(buf_.begin() + pos_, buf_.begin() + e, '\n'));
                 pos_ = e + 2;
-            } else break;
+            } else
+                break;
         }
     }
     void header() {
@@ -136,7 +140,8 @@ private:
         }
         ++pos_;
         if (format != "ascii")
-            fail("format '" + format + "': setParticles -mesh reads ascii polyMesh files only; set "
+            fail("format '" + format +
+                 "': setParticles -mesh reads ascii polyMesh files only; set "
                  "writeFormat ascii in system/controlDict and run blockMesh again");
     }
 };
@@ -176,7 +181,8 @@ PolyMeshCells readPolyMeshCells(const fs::path& dir) {
             fc.resize(static_cast<std::size_t>(k));
             for (auto& p : fc) {
                 p = f.label();
-                if (p < 0 || p >= static_cast<long>(pts.size())) f.fail("point label " + std::to_string(p) + " out of range");
+                if (p < 0 || p >= static_cast<long>(pts.size()))
+                    f.fail("point label " + std::to_string(p) + " out of range");
             }
             f.expect(')');
         }
@@ -187,8 +193,7 @@ PolyMeshCells readPolyMeshCells(const fs::path& dir) {
     if (owner.size() != faces.size())
         throw InputError((dir / "owner").string() + ": " + std::to_string(owner.size()) + " owners for " +
                          std::to_string(faces.size()) + " faces");
-    if (neigh.size() > faces.size())
-        throw InputError((dir / "neighbour").string() + ": more neighbours than faces");
+    if (neigh.size() > faces.size()) throw InputError((dir / "neighbour").string() + ": more neighbours than faces");
     long nCells = 0;
     for (long c : owner) nCells = std::max(nCells, c + 1);
     for (long c : neigh) nCells = std::max(nCells, c + 1);
@@ -275,12 +280,15 @@ PolyMeshCells readPolyMeshCells(const fs::path& dir) {
                 while (depth > 0 || f.peek() != ';') {
                     const int c = f.peek();
                     if (c < 0) f.fail("missing ';' after '" + key + "'");
-                    if (c == '(' || c == '{') { ++depth; f.expect(static_cast<char>(c)); }
-                    else if (c == ')' || c == '}') {
+                    if (c == '(' || c == '{') {
+                        ++depth;
+                        f.expect(static_cast<char>(c));
+                    } else if (c == ')' || c == '}') {
                         if (depth == 0) f.fail("missing ';' after '" + key + "'");
                         --depth;
                         f.expect(static_cast<char>(c));
-                    } else f.word();
+                    } else
+                        f.word();
                 }
                 f.expect(';');
             }
@@ -288,7 +296,8 @@ PolyMeshCells readPolyMeshCells(const fs::path& dir) {
             const int zi = static_cast<int>(m.zoneNames.size());
             m.zoneNames.push_back(name);
             for (long c : cells) {
-                if (c < 0 || c >= nCells) f.fail("cellZone '" + name + "': cell " + std::to_string(c) + " out of range");
+                if (c < 0 || c >= nCells)
+                    f.fail("cellZone '" + name + "': cell " + std::to_string(c) + " out of range");
                 if (m.zone[c] >= 0)
                     f.fail("cell " + std::to_string(c) + " is in two cellZones ('" + m.zoneNames[m.zone[c]] +
                            "' and '" + name + "')");
@@ -311,7 +320,8 @@ Candidates meshCandidates(const fs::path& caseDir, const Dictionary& d, int dim,
     Candidates c;
     c.what = "cell";
     c.zoneNames = m.zoneNames;
-    c.zonePos.assign(m.zoneNames.size(), SourcePos{std::make_shared<const std::string>((dir / "cellZones").string()), 0});
+    c.zonePos.assign(m.zoneNames.size(),
+                     SourcePos{std::make_shared<const std::string>((dir / "cellZones").string()), 0});
     const double thick = m.hi.z - m.lo.z;
     const std::size_t n = m.centre.size();
     double vmin = 1e300, vmax = 0, vsum = 0;

@@ -15,8 +15,7 @@ namespace {
 void parseEntries(const TokenList& t, std::size_t& i, Dictionary& out, const Dictionary& owner,
                   const std::string& listKey, const SourcePos& open) {
     for (;;) {
-        if (i >= t.size())
-            failAt(open, listKey, owner.scope(), "unbalanced braces: '{' is never closed");
+        if (i >= t.size()) failAt(open, listKey, owner.scope(), "unbalanced braces: '{' is never closed");
         const Token& k = t[i];
         if (k.isPunct('}')) {
             ++i;
@@ -27,7 +26,8 @@ void parseEntries(const TokenList& t, std::size_t& i, Dictionary& out, const Dic
             continue;
         }
         if (!(k.isWord() || k.kind == Token::Kind::string))
-            failAt(k.pos, listKey, owner.scope(), "expected a keyword in '" + out.scope() + "', found '" + k.text + "'");
+            failAt(k.pos, listKey, owner.scope(),
+                   "expected a keyword in '" + out.scope() + "', found '" + k.text + "'");
         for (const auto& e : out.entries())
             if (e.key == k.text)
                 failAt(k.pos, listKey, owner.scope(),
@@ -70,7 +70,7 @@ const std::vector<std::string> kActions = {"delete", "material", "setFields", "w
 
 struct Region {
     std::string shape, name;
-    Vec3 a, b;       // box min/max, cylinder p1/p2, sphere centre, halfSpace point/normal
+    Vec3 a, b; // box min/max, cylinder p1/p2, sphere centre, halfSpace point/normal
     double r = 0;
     std::vector<std::pair<double, double>> poly;
     double zMin = -1e300, zMax = 1e300;
@@ -80,12 +80,12 @@ struct Region {
     Vec3 U;
     bool hasGradU = false;
     double gradU[3][3] = {}; ///< OpenFOAM's grad(U): gradU[i][j] = dU_j/dx_i
-    Vec3 origin;             ///< where U is the given value
-    double spacing = 0;      ///< > 0: a wall region filled at this spacing instead of the lattice's
-    double cells = 0;        ///< cells of its bounding box at `spacing` (the points fillWall tries)
-    SourcePos spacingPos;    ///< of `spacing`, and the region's scope, for messages
+    Vec3 origin; ///< where U is the given value
+    double spacing = 0; ///< > 0: a wall region filled at this spacing instead of the lattice's
+    double cells = 0; ///< cells of its bounding box at `spacing` (the points fillWall tries)
+    SourcePos spacingPos; ///< of `spacing`, and the region's scope, for messages
     std::string scope;
-    SourcePos pos;           ///< of its type word
+    SourcePos pos; ///< of its type word
 
     /// U + (x - origin) . gradU
     Vec3 velocityAt(const Vec3& x) const {
@@ -227,8 +227,9 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
     }
     if (g.action == "material" || g.action == "wall") {
         if (at.size() != 2 || !(at[1].isWord() || at[1].kind == Token::Kind::string))
-            failAt(at[0].pos, "action", r.scope(), "expected '" + g.action + " <name>', e.g. 'action " + g.action +
-                                                       (g.action == "wall" ? " blade;'" : " clay;'"));
+            failAt(at[0].pos, "action", r.scope(),
+                   "expected '" + g.action + " <name>', e.g. 'action " + g.action +
+                       (g.action == "wall" ? " blade;'" : " clay;'"));
         g.material = at[1].text; // the material's or the wall's name
     } else if (at.size() != 1) {
         failAt(at[1].pos, "action", r.scope(), "'" + g.action + "' takes no argument, found '" + at[1].text + "'");
@@ -237,8 +238,10 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
         if (g.action != "wall")
             r.error("spacing", "spacing (a wall filled at its own particle spacing) needs 'action wall <name>'");
         if (shape != "box" && shape != "cylinder" && shape != "sphere")
-            r.error("spacing", "spacing (a wall filled at its own particle spacing) is available for box, "
-                               "cylinder and sphere regions, not for a " + shape);
+            r.error("spacing",
+                    "spacing (a wall filled at its own particle spacing) is available for box, "
+                    "cylinder and sphere regions, not for a " +
+                        shape);
         if (g.invert) r.error("spacing", "spacing cannot fill an inverted region (it has no bounds)");
         g.spacing = positive("spacing");
         Vec3 lo, hi;
@@ -262,8 +265,9 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
             // a linear field, U + (x - origin) . gradU (OpenFOAM's tensor order xx xy xz yx ... zz)
             const auto t = f.get<std::vector<double>>("gradU");
             if (t.size() != 9)
-                f.error("gradU", "expected a tensor of 9 components (xx xy xz yx yy yz zx zy zz) [1/s], found " +
-                                     std::to_string(t.size()));
+                f.error("gradU",
+                        "expected a tensor of 9 components (xx xy xz yx yy yz zx zy zz) [1/s], found " +
+                            std::to_string(t.size()));
             g.hasU = g.hasGradU = true;
             for (int k = 0; k < 9; ++k) g.gradU[k / 3][k % 3] = t[k];
             if (dim == 2 && (t[2] != 0 || t[5] != 0 || t[6] != 0 || t[7] != 0 || t[8] != 0))
@@ -273,7 +277,9 @@ Region readRegion(const Dictionary& r, const std::string& shape, const SourcePos
             f.error("origin", "origin is the point of a linear field: give gradU too");
         }
     } else if (g.action == "setFields") {
-        r.error("action", "setFields needs a 'fields { U (..); }' sub-dictionary (optionally with gradU and origin: a linear field)");
+        r.error(
+            "action",
+            "setFields needs a 'fields { U (..); }' sub-dictionary (optionally with gradU and origin: a linear field)");
     }
     return g;
 }
@@ -312,20 +318,25 @@ std::string missesDomain(const Region& g, const Vec3& dlo, const Vec3& dhi, int 
         for (int k = 0; k < (dim == 3 ? 8 : 4); ++k) {
             const Vec3 x((k & 1) ? dhi.x : dlo.x, (k & 2) ? dhi.y : dlo.y, (k & 4) ? dhi.z : dlo.z);
             const double s = dot(x - p, g.b);
-            if (s > best) { best = s; nearest = x; }
+            if (s > best) {
+                best = s;
+                nearest = x;
+            }
         }
         if (best >= -eps) return "";
         return "the side of its plane through " + str(p) + " that the normal " + str(g.b) + " points to misses " +
-               domain + " " + str(dlo) + " " + str(dhi) + ": its nearest corner " + str(nearest) + " is " +
-               num(-best) + " m behind the plane";
+            domain + " " + str(dlo) + " " + str(dhi) + ": its nearest corner " + str(nearest) + " is " + num(-best) +
+            " m behind the plane";
     }
     Vec3 lo, hi;
     if (g.shape == "polygon") {
         lo = Vec3{1e300, 1e300, g.zMin};
         hi = Vec3{-1e300, -1e300, g.zMax};
         for (const auto& q : g.poly) {
-            lo.x = std::min(lo.x, q.first); hi.x = std::max(hi.x, q.first);
-            lo.y = std::min(lo.y, q.second); hi.y = std::max(hi.y, q.second);
+            lo.x = std::min(lo.x, q.first);
+            hi.x = std::max(hi.x, q.first);
+            lo.y = std::min(lo.y, q.second);
+            hi.y = std::max(hi.y, q.second);
         }
     } else {
         boundsOf(g, lo, hi);
@@ -334,7 +345,7 @@ std::string missesDomain(const Region& g, const Vec3& dlo, const Vec3& dhi, int 
     for (int e = 0; e < dim; ++e)
         if (hi[e] < dlo[e] - eps || lo[e] > dhi[e] + eps)
             return "its " + std::string(g.shape == "box" ? "box " : "bounding box ") + str(lo) + " " + str(hi) +
-                   " does not meet " + domain + " " + str(dlo) + " " + str(dhi) + " (in " + "xyz"[e] + ")";
+                " does not meet " + domain + " " + str(dlo) + " " + str(dhi) + " (in " + "xyz"[e] + ")";
     return "";
 }
 
@@ -364,8 +375,16 @@ void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi,
     } else if (g.shape == "box") { // inverted: the soil is inside; the axis the particle is furthest out along
         for (int e = 0; e < dim; ++e) {
             const double below = g.a[e] - x[e], above = x[e] - g.b[e];
-            if (below > d) { d = below; n = Vec3{}; n[e] = 1.0; }
-            if (above > d) { d = above; n = Vec3{}; n[e] = -1.0; }
+            if (below > d) {
+                d = below;
+                n = Vec3{};
+                n[e] = 1.0;
+            }
+            if (above > d) {
+                d = above;
+                n = Vec3{};
+                n[e] = -1.0;
+            }
         }
     } else if (g.shape == "sphere" || g.shape == "cylinder") {
         Vec3 c = g.a, axis{0, 0, 0};
@@ -389,8 +408,14 @@ void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi,
         n = (sign / rho) * rad;
         d = sign * (g.r - rho);
         if (g.shape == "cylinder" && !g.invert && L > 0 && dim == 3) { // an end nearer than the side
-            if (t < d) { d = t; n = -1.0 * axis; }
-            if (L - t < d) { d = L - t; n = axis; }
+            if (t < d) {
+                d = t;
+                n = -1.0 * axis;
+            }
+            if (L - t < d) {
+                d = L - t;
+                n = axis;
+            }
         }
     } else if (g.shape == "halfSpace") {
         Vec3 p = g.a;
@@ -398,7 +423,10 @@ void surfaceOf(const Region& g, Vec3 x, int dim, const Vec3& lo, const Vec3& hi,
         d = sign * dot(x - p, g.b);
         n = -sign * g.b;
     }
-    if (!(d > 0) || d > 1e299) { n = Vec3{}; d = 0; }
+    if (!(d > 0) || d > 1e299) {
+        n = Vec3{};
+        d = 0;
+    }
 }
 
 /// Fill wall region g with particles at (about) its own spacing: its bounding box is cut into
@@ -452,9 +480,7 @@ std::vector<Dictionary> dictList(const Dictionary& d, const std::string& key, st
     const TokenList& t = d.stream(key);
     std::vector<Dictionary> out;
     std::size_t i = 0;
-    auto bad = [&](const std::string& m) {
-        failAt(i < t.size() ? t[i].pos : d.keyPos(key), key, d.scope(), m);
-    };
+    auto bad = [&](const std::string& m) { failAt(i < t.size() ? t[i].pos : d.keyPos(key), key, d.scope(), m); };
     long declared = -1;
     if (i < t.size() && t[i].isNumber()) declared = static_cast<long>(t[i++].number);
     if (i >= t.size() || !t[i].isPunct('(')) bad("expected a list ( type { ... } type { ... } )");
@@ -508,14 +534,15 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
         std::vector<SourcePos> pos;
         const auto dicts = dictList(d, "regions", types, pos);
         for (std::size_t k = 0; k < dicts.size(); ++k)
-            regions.push_back(readRegion(dicts[k], types[k], pos[k], d, dim, scale,
-                                         std::to_string(k) + " (" + types[k] + ")"));
+            regions.push_back(
+                readRegion(dicts[k], types[k], pos[k], d, dim, scale, std::to_string(k) + " (" + types[k] + ")"));
     }
 
     for (const Region& g : regions) { // count the filled regions' particles before making them
         if (!(g.spacing > 0)) continue;
-        const std::string msg = budget.add(g.cells, "region " + g.name + ": spacing " + num(g.spacing) +
-                                                        " m cuts its bounding box into " + num(g.cells) + " cells");
+        const std::string msg = budget.add(g.cells,
+                                           "region " + g.name + ": spacing " + num(g.spacing) +
+                                               " m cuts its bounding box into " + num(g.cells) + " cells");
         if (!msg.empty()) failAt(g.spacingPos, "spacing", g.scope, msg);
     }
     const double eps = 1e-6 * c.dx;
@@ -565,11 +592,13 @@ RegionResult applyRegions(const Dictionary& d, const Candidates& c, int dim, dou
         }
         if (g.spacing > 0) n = fillWall(g, regions, dim, wi, latLo, latHi, res);
         const std::string name = "region " + g.name + " " + g.action + (g.material.empty() ? "" : " " + g.material) +
-                                 (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : "");
+            (g.spacing > 0 ? " filled at spacing " + num(g.spacing) + " m" : "");
         const std::string point = c.what == "cell" ? "cell centre" : "lattice point";
-        if (n > 0) res.notes.push_back(name + ": " + std::to_string(n) + " particles");
+        if (n > 0)
+            res.notes.push_back(name + ": " + std::to_string(n) + " particles");
         else if (g.spacing > 0)
-            res.notes.push_back("Warning: " + name + " (" + g.pos.str() + ") makes no particle: the centres of its cells " +
+            res.notes.push_back("Warning: " + name + " (" + g.pos.str() +
+                                ") makes no particle: the centres of its cells " +
                                 "lie outside it or in earlier filled regions");
         else
             res.notes.push_back("Warning: " + name + " (" + g.pos.str() + ") selects no particle: no " + point +

@@ -120,18 +120,20 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
         for (int c = 0; c < (dim == 3 ? 8 : 4); ++c) {
             const Vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
             const double a = dot(corner - P0, t1), b = dot(corner - P0, t2);
-            amin = std::min(amin, a); amax = std::max(amax, a);
-            bmin = std::min(bmin, b); bmax = std::max(bmax, b);
+            amin = std::min(amin, a);
+            amax = std::max(amax, a);
+            bmin = std::min(bmin, b);
+            bmax = std::max(bmax, b);
         }
         // lattice lines i0..i1 (and j0..j1) along the plane: counted before they are made (and cast)
         const double a0 = std::ceil(amin / dx - 1e-6), a1 = std::floor(amax / dx + 1e-6);
         const double b0 = dim == 3 ? std::ceil(bmin / dx - 1e-6) : 0, b1 = dim == 3 ? std::floor(bmax / dx + 1e-6) : 0;
         const double na = std::max(0.0, a1 - a0 + 1), nb = std::max(0.0, b1 - b0 + 1);
-        const std::string msg = budget.add(na * nb * layers, "wall '" + name + "' would have about " +
-                                                                 num(na * nb * layers) + " particles (" + num(na) +
-                                                                 (dim == 3 ? " x " + num(nb) : std::string()) +
-                                                                 " along the plane x " + std::to_string(layers) +
-                                                                 " layers; check min/max)");
+        const std::string msg =
+            budget.add(na * nb * layers,
+                       "wall '" + name + "' would have about " + num(na * nb * layers) + " particles (" + num(na) +
+                           (dim == 3 ? " x " + num(nb) : std::string()) + " along the plane x " +
+                           std::to_string(layers) + " layers; check min/max)");
         if (!msg.empty()) w.error("", msg);
         const long i0 = static_cast<long>(a0), i1 = static_cast<long>(a1);
         const long j0 = static_cast<long>(b0), j1 = static_cast<long>(b1);
@@ -157,11 +159,15 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
                     }
                     const long q = soilGrid.near(x, tooClose);
                     if (q >= 0)
-                        w.error("normal", "wall '" + name + "': its particle at " + str(x) + " is " +
-                                              num(mag(x - s.soil.x[q])) + " m from the soil particle at " +
-                                              str(s.soil.x[q]) + ", closer than half the particle spacing. "
-                                              "Does the normal " + str(n) + " point into the soil, and is the soil "
-                                              "on that side of the plane through " + str(point) + "?");
+                        w.error("normal",
+                                "wall '" + name + "': its particle at " + str(x) + " is " + num(mag(x - s.soil.x[q])) +
+                                    " m from the soil particle at " + str(s.soil.x[q]) +
+                                    ", closer than half the particle spacing. "
+                                    "Does the normal " +
+                                    str(n) +
+                                    " point into the soil, and is the soil "
+                                    "on that side of the plane through " +
+                                    str(point) + "?");
                     wallGrid.add(x, nAccepted++);
                     s.walls.x.push_back(x);
                     s.walls.wallId.push_back(id);
@@ -174,8 +180,7 @@ void buildWalls(const Dictionary& d, int dim, double scale, const Candidates& la
         if (skipped > 0)
             s.notes.push_back("wall '" + name + "': " + std::to_string(skipped) +
                               " particles left out where earlier walls already have particles (corners)");
-        if (made == 0)
-            s.notes.push_back("Warning: wall '" + name + "' has no particles (check point, min and max)");
+        if (made == 0) s.notes.push_back("Warning: wall '" + name + "' has no particles (check point, min and max)");
     }
 }
 

@@ -32,8 +32,7 @@ fs::path h5Path(const fs::path& caseDir) {
 
 CloudGeometry readCloudGeometry(const fs::path& timeDir, const std::string& cloud) {
     const fs::path p = timeDir / "uniform" / "lagrangian" / cloud / "cloudProperties";
-    if (!fs::exists(p))
-        throw InputError("cannot find " + p.string() + " (written by setParticles with the particles)");
+    if (!fs::exists(p)) throw InputError("cannot find " + p.string() + " (written by setParticles with the particles)");
     const Dictionary d = Dictionary::fromFile(p);
     CloudGeometry g;
     g.dim = d.get<int>("dimension");
@@ -48,8 +47,7 @@ std::string cloudGeometryText(const CloudGeometry& g) {
     std::ostringstream s;
     s << foamFileHeader("dictionary", "", "cloudProperties") << "geometry        positions;\n"
       << "dimension       " << g.dim << ";\nparticleSpacing " << num(g.spacing) << ";\n"
-      << "materials       " << wordList(g.materialNames) << ";\nwalls           "
-      << wordList(g.wallNames) << ";\n";
+      << "materials       " << wordList(g.materialNames) << ";\nwalls           " << wordList(g.wallNames) << ";\n";
     return s.str();
 }
 
@@ -130,7 +128,9 @@ fs::path StateWriter::write(const Time& runTime, const std::string& name) {
                 box.first[d] = std::min(box.first[d], lo_[d]);
                 box.second[d] = std::max(box.second[d], hi_[d]);
             }
-        lo_ = box.first; hi_ = box.second; haveBox_ = true;
+        lo_ = box.first;
+        hi_ = box.second;
+        haveBox_ = true;
         writeBoundingMesh(runTime.caseDir(), lo_, hi_);
     }
 
@@ -144,10 +144,9 @@ fs::path StateWriter::write(const Time& runTime, const std::string& name) {
     writeFile(tx.dir() / "uniform" / "lagrangian" / soil.name / "cloudProperties",
               cloudGeometryText(cloud_.geometry()));
     std::ostringstream t;
-    t << foamFileHeader("dictionary", name + "/uniform", "time") << "value           "
-      << num(runTime.value()) << ";\nname            \"" << name << "\";\nindex           "
-      << runTime.timeIndex() << ";\ndeltaT          " << num(runTime.deltaT())
-      << ";\nintegratorMemory " << num(cloud_.integratorMemory()) << ";\n";
+    t << foamFileHeader("dictionary", name + "/uniform", "time") << "value           " << num(runTime.value())
+      << ";\nname            \"" << name << "\";\nindex           " << runTime.timeIndex() << ";\ndeltaT          "
+      << num(runTime.deltaT()) << ";\nintegratorMemory " << num(cloud_.integratorMemory()) << ";\n";
     writeFile(tx.dir() / "uniform" / "time", t.str());
     tx.commit();
     return tx.target();

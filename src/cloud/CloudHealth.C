@@ -26,7 +26,7 @@ std::string num(double v) {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const SymmTensor& t) {
     return std::isfinite(t.xx) && std::isfinite(t.xy) && std::isfinite(t.xz) && std::isfinite(t.yy) &&
-           std::isfinite(t.yz) && std::isfinite(t.zz);
+        std::isfinite(t.yz) && std::isfinite(t.zz);
 }
 } // namespace
 
@@ -49,7 +49,8 @@ void SphCloud::measureStartScales() {
     const double fall = (hi > lo ? hi - lo : 0.0) + geom_.spacing;
     speedScale2_ = v2 + 2 * g * fall;
     double mc2 = 0;
-    for (std::size_t i = 0; i < f_.nSoil; ++i) mc2 += f_.m[i] * soundSpeed_[f_.material[i]] * soundSpeed_[f_.material[i]];
+    for (std::size_t i = 0; i < f_.nSoil; ++i)
+        mc2 += f_.m[i] * soundSpeed_[f_.material[i]] * soundSpeed_[f_.material[i]];
     energyFloor_ = 1e-12 * mc2; // the kinetic energy of waves of strain 1e-6: round-off of a soil at rest
     energyScale_ = kinetic + elasticEnergy() - work - surfaceLoads_.work(f_);
 }
@@ -78,7 +79,7 @@ double SphCloud::kineticEnergyBound(double gravityWork, bool update) {
 std::string SphCloud::describeWorstParticle() const {
     auto where = [&](std::size_t i) {
         return "particle " + std::to_string(i) + " (origId " + std::to_string(f_.origId[i]) + ", material '" +
-               materials_[f_.material[i]].name + "') at " + vecText(f_.x[i]);
+            materials_[f_.material[i]].name + "') at " + vecText(f_.x[i]);
     };
     std::size_t fastest = 0;
     double v2Max = -1;
@@ -87,11 +88,14 @@ std::string SphCloud::describeWorstParticle() const {
         if (!finite(f_.dvdt[i])) return where(i) + ": dU/dt = " + vecText(f_.dvdt[i]) + " is not finite";
         if (!(f_.rho[i] > 0) || !std::isfinite(f_.rho[i]))
             return where(i) + ": rho = " + num(f_.rho[i]) + " kg/m^3 (expected positive and finite)";
-        if (mag2(f_.v[i]) > v2Max) { v2Max = mag2(f_.v[i]); fastest = i; }
+        if (mag2(f_.v[i]) > v2Max) {
+            v2Max = mag2(f_.v[i]);
+            fastest = i;
+        }
     }
     if (v2Max < 0) return "no soil particles";
     return where(fastest) + ": U = " + vecText(f_.v[fastest]) + ", |U| = " + num(std::sqrt(v2Max)) +
-           " m/s, |dU/dt| = " + num(mag(f_.dvdt[fastest])) + " m/s^2";
+        " m/s, |dU/dt| = " + num(mag(f_.dvdt[fastest])) + " m/s^2";
 }
 
 std::string SphCloud::describeStableLimit(const std::string& limiter) const {
@@ -100,26 +104,31 @@ std::string SphCloud::describeStableLimit(const std::string& limiter) const {
     double top = -1;
     for (std::size_t i = 0; i < f_.nSoil; ++i) {
         const double q = limiter == "force" ? mag(f_.dvdt[i]) : signalSpeed(static_cast<long>(i), corrected);
-        if (q > top) { top = q; worst = i; }
+        if (q > top) {
+            top = q;
+            worst = i;
+        }
     }
     if (top < 0) return "no soil particles";
     const std::string who = "particle " + std::to_string(worst) + " (origId " + std::to_string(f_.origId[worst]) +
-                            ", material '" + materials_[f_.material[worst]].name + "') at " + vecText(f_.x[worst]);
+        ", material '" + materials_[f_.material[worst]].name + "') at " + vecText(f_.x[worst]);
     if (limiter == "force")
         return who + ": |dU/dt| = " + num(top) + " m/s^2 (dt = forceCourant sqrt(h/|dU/dt|), h = " + num(h_) + " m)";
-    return who + ": c + |U| = " + num(top) + " m/s, with the wave speed c = " +
-           num(soundSpeed_[f_.material[worst]]) + " m/s of its material (from its moduli and rho) and |U| = " +
-           num(mag(f_.v[worst])) + " m/s (dt = maxCo h/(c + |U|), h = " + num(h_) + " m)";
+    return who + ": c + |U| = " + num(top) + " m/s, with the wave speed c = " + num(soundSpeed_[f_.material[worst]]) +
+        " m/s of its material (from its moduli and rho) and |U| = " + num(mag(f_.v[worst])) +
+        " m/s (dt = maxCo h/(c + |U|), h = " + num(h_) + " m)";
 }
 
 std::string SphCloud::findNonFinite() const {
     for (std::size_t i = 0; i < f_.nSoil; ++i) {
-        const char* field = !finite(f_.x[i]) ? "positions" : !finite(f_.v[i]) ? "U"
-                          : !finite(f_.sigma[i]) ? "sigma" : !(f_.rho[i] > 0) || !std::isfinite(f_.rho[i]) ? "rho"
-                          : nullptr;
+        const char* field = !finite(f_.x[i])                ? "positions"
+            : !finite(f_.v[i])                              ? "U"
+            : !finite(f_.sigma[i])                          ? "sigma"
+            : !(f_.rho[i] > 0) || !std::isfinite(f_.rho[i]) ? "rho"
+                                                            : nullptr;
         if (field)
             return std::string("field '") + field + "' of particle " + std::to_string(i) + " (origId " +
-                   std::to_string(f_.origId[i]) + ") is not finite (or rho <= 0)";
+                std::to_string(f_.origId[i]) + ") is not finite (or rho <= 0)";
     }
     for (const auto& [name, values] : f_.scalarState)
         for (std::size_t i = 0; i < f_.nSoil && i < values.size(); ++i)

@@ -38,19 +38,21 @@ namespace sgf {
 
 /// B^-1 of a symmetric B (2-D: the in-plane block), or the identity where det B is below a floor
 /// (B ~ I inside the body; det -> 0 at a lone particle).
-template <int D>
-inline SymmTensor inverseCorrection(const SymmTensor& B) {
+template <int D> inline SymmTensor inverseCorrection(const SymmTensor& B) {
     if constexpr (D == 2) {
         const double det = B.xx * B.yy - B.xy * B.xy;
         if (!(det > 0.05)) return {1, 0, 0, 1, 0, 1};
         return {B.yy / det, -B.xy / det, 0.0, B.xx / det, 0.0, 1.0};
     } else {
-        const double c00 = B.yy * B.zz - B.yz * B.yz, c01 = B.yz * B.xz - B.xy * B.zz,
-                     c02 = B.xy * B.yz - B.yy * B.xz;
+        const double c00 = B.yy * B.zz - B.yz * B.yz, c01 = B.yz * B.xz - B.xy * B.zz, c02 = B.xy * B.yz - B.yy * B.xz;
         const double det = B.xx * c00 + B.xy * c01 + B.xz * c02;
         if (!(det > 0.02)) return {1, 0, 0, 1, 0, 1};
-        return {c00 / det, c01 / det, c02 / det, (B.xx * B.zz - B.xz * B.xz) / det,
-                (B.xz * B.xy - B.xx * B.yz) / det, (B.xx * B.yy - B.xy * B.xy) / det};
+        return {c00 / det,
+                c01 / det,
+                c02 / det,
+                (B.xx * B.zz - B.xz * B.xz) / det,
+                (B.xz * B.xy - B.xx * B.yz) / det,
+                (B.xx * B.yy - B.xy * B.xy) / det};
     }
 }
 
@@ -76,12 +78,11 @@ inline SymmTensor limitCorrection(const SymmTensor& Binv) {
 /// Binv[i] for the soil particles of each thread range; `repulsiveWall[w]` marks the walls whose
 /// particles do not count. With asF (the f^n table) also asMean[i] = c_i. Without `inverse` only
 /// asMean is made (it needs tr B alone: the mean-field artificial stress without `full`).
-template <int D>
-void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticle<D>>& p, const NeighbourList& nl,
-                        const std::vector<long>& ranges, const KernelTable& kernelF,
-                        const std::vector<char>& repulsiveWall, std::vector<SymmTensor>& Binv,
-                        const KernelTable* asF = nullptr, std::vector<double>* asMean = nullptr,
-                        bool inverse = true) {
+template <int D> void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticle<D>>& p,
+                                         const NeighbourList& nl, const std::vector<long>& ranges,
+                                         const KernelTable& kernelF, const std::vector<char>& repulsiveWall,
+                                         std::vector<SymmTensor>& Binv, const KernelTable* asF = nullptr,
+                                         std::vector<double>* asMean = nullptr, bool inverse = true) {
     const int nSoil = static_cast<int>(f.nSoil), wallEnd = static_cast<int>(f.nSoil + f.nWall);
     const auto& off = nl.offsets();
     const int* cand = nl.candidates().data();
@@ -97,7 +98,10 @@ void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticl
                 const PackedParticle<D>& b = p[j];
                 const double rx = a.x - b.x, ry = a.y - b.y;
                 double rz = 0.0, r2 = rx * rx + ry * ry;
-                if constexpr (D == 3) { rz = a.z - b.z; r2 += rz * rz; }
+                if constexpr (D == 3) {
+                    rz = a.z - b.z;
+                    r2 += rz * rz;
+                }
                 if (!(r2 < rc2)) continue;
                 double vol = b.vol;
                 if (j >= nSoil && j < wallEnd) {
@@ -106,9 +110,18 @@ void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticl
                 }
                 const double s = -vol * kernelF(r2); // -vol r (x) F r
                 if (asF) trC += s * r2 * (*asF)(r2);
-                if (!inverse) { Bxx += s * r2; continue; } // tr B only
-                Bxx += s * rx * rx; Bxy += s * rx * ry; Byy += s * ry * ry;
-                if constexpr (D == 3) { Bxz += s * rx * rz; Byz += s * ry * rz; Bzz += s * rz * rz; }
+                if (!inverse) {
+                    Bxx += s * r2;
+                    continue;
+                } // tr B only
+                Bxx += s * rx * rx;
+                Bxy += s * rx * ry;
+                Byy += s * ry * ry;
+                if constexpr (D == 3) {
+                    Bxz += s * rx * rz;
+                    Byz += s * ry * rz;
+                    Bzz += s * rz * rz;
+                }
             }
             if (inverse) Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
             const double trB = Bxx + Byy + Bzz;

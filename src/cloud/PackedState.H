@@ -26,9 +26,19 @@ template <> struct PackedParticle<2> {
     Vec3 pos() const { return {x, y, 0.0}; }
     Vec3 vel() const { return {vx, vy, 0.0}; }
     SymmTensor P() const { return {Pxx, Pxy, 0.0, Pyy, 0.0, 0.0}; }
-    void setPos(const Vec3& p) { x = p.x; y = p.y; }
-    void setVel(const Vec3& v) { vx = v.x; vy = v.y; }
-    void setP(const SymmTensor& s) { Pxx = s.xx; Pxy = s.xy; Pyy = s.yy; }
+    void setPos(const Vec3& p) {
+        x = p.x;
+        y = p.y;
+    }
+    void setVel(const Vec3& v) {
+        vx = v.x;
+        vy = v.y;
+    }
+    void setP(const SymmTensor& s) {
+        Pxx = s.xx;
+        Pxy = s.xy;
+        Pyy = s.yy;
+    }
 };
 
 template <> struct PackedParticle<3> {
@@ -37,9 +47,24 @@ template <> struct PackedParticle<3> {
     Vec3 pos() const { return {x, y, z}; }
     Vec3 vel() const { return {vx, vy, vz}; }
     SymmTensor P() const { return {Pxx, Pxy, Pxz, Pyy, Pyz, Pzz}; }
-    void setPos(const Vec3& p) { x = p.x; y = p.y; z = p.z; }
-    void setVel(const Vec3& v) { vx = v.x; vy = v.y; vz = v.z; }
-    void setP(const SymmTensor& s) { Pxx = s.xx; Pxy = s.xy; Pxz = s.xz; Pyy = s.yy; Pyz = s.yz; Pzz = s.zz; }
+    void setPos(const Vec3& p) {
+        x = p.x;
+        y = p.y;
+        z = p.z;
+    }
+    void setVel(const Vec3& v) {
+        vx = v.x;
+        vy = v.y;
+        vz = v.z;
+    }
+    void setP(const SymmTensor& s) {
+        Pxx = s.xx;
+        Pxy = s.xy;
+        Pxz = s.xz;
+        Pyy = s.yy;
+        Pyz = s.yz;
+        Pzz = s.zz;
+    }
 };
 
 } // namespace sgf

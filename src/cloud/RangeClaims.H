@@ -36,8 +36,7 @@ public:
 
     /// Thread `me` of a team of `team`: body(b, e) for each chunk it claims, first of its own
     /// ranges (me, me + team, ...), then of the others'. Returns the particles it did.
-    template <class Body>
-    long run(int me, int team, Body&& body) {
+    template <class Body> long run(int me, int team, Body&& body) {
         long done = 0;
         for (int t = me; t < n_; t += team) done += drain(t, body);
         for (int k = 1; k < n_; ++k) done += drain((me + k) % n_, body);
@@ -49,8 +48,7 @@ private:
         std::atomic<long> next{0};
         long begin = 0, end = 0, chunk = 1;
     };
-    template <class Body>
-    long drain(int t, Body& body) {
+    template <class Body> long drain(int t, Body& body) {
         Slot& s = slots_[t];
         long done = 0;
         for (;;) {

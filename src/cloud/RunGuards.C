@@ -35,14 +35,15 @@ double RunGuards::stableDeltaT(std::string& limiter) {
     }
     if (time_.maxKineticEnergy() > 0 ? health.kinetic > time_.maxKineticEnergy()
                                      : health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, false) &&
-                                           health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, true)) {
+                health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, true)) {
         const bool set = time_.maxKineticEnergy() > 0;
         stop("the run has diverged: the kinetic energy " + num(health.kinetic) + " J exceeds " +
                  (set ? "maxKineticEnergy " + num(time_.maxKineticEnergy()) + " J (controlDict)"
                       : num(cloud_.kineticEnergyBound(health.gravityWork, false)) +
-                            " J, twice what the energy balance allows (K0 + E0 + the work of gravity, " +
-                            num(health.gravityWork) + " J, and of the walls; set maxKineticEnergy in "
-                            "system/controlDict if this is real)") +
+                          " J, twice what the energy balance allows (K0 + E0 + the work of gravity, " +
+                          num(health.gravityWork) +
+                          " J, and of the walls; set maxKineticEnergy in "
+                          "system/controlDict if this is real)") +
                  "; reduce maxCo or deltaT",
              cloud_.describeWorstParticle());
     }

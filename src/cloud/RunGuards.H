@@ -42,7 +42,7 @@ private:
     const Time& time_;
     SphCloud& cloud_;
     double firstStable_ = 0;
-    double speedBound_ = 0;  ///< the bound last computed (recomputed when a particle passes it)
+    double speedBound_ = 0; ///< the bound last computed (recomputed when a particle passes it)
 };
 
 } // namespace sgf

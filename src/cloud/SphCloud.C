@@ -35,28 +35,25 @@ struct Stopwatch {
     double t0;
     ~Stopwatch() { acc += now() - t0; }
 };
-template <class T>
-const std::vector<T>& require(const std::vector<T>* p, std::size_t n, const std::string& what) {
+template <class T> const std::vector<T>& require(const std::vector<T>* p, std::size_t n, const std::string& what) {
     if (!p) throw InputError("cloud field '" + what + "' is missing");
     if (p->size() != n)
-        throw InputError("cloud field '" + what + "' has " + std::to_string(p->size()) +
-                         " values, expected " + std::to_string(n));
+        throw InputError("cloud field '" + what + "' has " + std::to_string(p->size()) + " values, expected " +
+                         std::to_string(n));
     return *p;
 }
 } // namespace
 
-SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom,
-                   const CloudData& soil, const CloudData* walls)
+SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom, const CloudData& soil,
+                   const CloudData* walls)
     : name_(name), geom_(geom) {
-    props.checkKeywordsAllowingVariables({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
-                         "artificialViscosity", "gravity", "neighbourSkin", "forceCourant",
-                         "materials", "boundaries", "tensileInstability", "kernelGradientCorrection",
-                         "surfaceLoads"});
+    props.checkKeywordsAllowingVariables(
+        {"FoamFile", "kernel", "smoothingLengthRatio", "integrator", "artificialViscosity", "gravity", "neighbourSkin",
+         "forceCourant", "materials", "boundaries", "tensileInstability", "kernelGradientCorrection", "surfaceLoads"});
     if (geom_.dim != 2 && geom_.dim != 3) throw InputError("dimension must be 2 or 3");
     if (!(geom_.spacing > 0)) throw InputError("particle spacing must be positive");
     const double ratio = props.getOrDefault<double>("smoothingLengthRatio", 1.2);
-    if (!(ratio >= 0.8 && ratio <= 3.0))
-        props.error("smoothingLengthRatio", "expected a ratio h/dx in [0.8, 3]");
+    if (!(ratio >= 0.8 && ratio <= 3.0)) props.error("smoothingLengthRatio", "expected a ratio h/dx in [0.8, 3]");
     h_ = ratio * geom_.spacing;
     kernel_ = Kernel::New(props.subDict("kernel"), geom_.dim, h_);
     integrator_ = Integrator::New(props.subDict("integrator"));
@@ -73,8 +70,9 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
         artificialStressF_ = kernel_->tabulate([&](double r) { return std::pow(kernel_->W(r) / Wdx, n); });
     }
     if (!props.found("gravity")) // required: a deleted one would mean no gravity without a word
-        props.error("", "keyword 'gravity' is missing: give the gravity vector [m/s^2], e.g. gravity (0 -9.81 0); "
-                        "or gravity (0 0 0); for none");
+        props.error("",
+                    "keyword 'gravity' is missing: give the gravity vector [m/s^2], e.g. gravity (0 -9.81 0); "
+                    "or gravity (0 0 0); for none");
     gravity_ = props.get<Vec3>("gravity");
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) asMeanField_ = as->removeMeanField();
     {
@@ -100,8 +98,8 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
         f_.material[i] = static_cast<int>(mat[i]);
         f_.origId[i] = ids[i];
         if (f_.material[i] < 0 || f_.material[i] >= static_cast<int>(geom_.materialNames.size()))
-            throw InputError("particle " + std::to_string(i) + " has material index " +
-                             std::to_string(mat[i]) + " outside the material list");
+            throw InputError("particle " + std::to_string(i) + " has material index " + std::to_string(mat[i]) +
+                             " outside the material list");
     }
     if (auto* U = soil.findVector("U")) f_.v = require(U, n, "U");
     if (auto* s = soil.findSymmTensor("sigma")) f_.sigma = require(s, n, "sigma");
@@ -133,7 +131,8 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     for (auto& kv : f_.tensorState)
         if (auto* s = soil.findSymmTensor(kv.first)) kv.second = require(s, n, kv.first);
     setupBoundaries(props, walls);
-    if (props.found("surfaceLoads")) surfaceLoads_ = SurfaceLoads(props.subDict("surfaceLoads"), f_, geom_.spacing, geom_.dim);
+    if (props.found("surfaceLoads"))
+        surfaceLoads_ = SurfaceLoads(props.subDict("surfaceLoads"), f_, geom_.spacing, geom_.dim);
     rebuildMembers();
     rebuildGuard();
 }
@@ -143,17 +142,15 @@ void SphCloud::rebuildGuard() {
     std::vector<char> skip(walls_.size(), 0);
     for (std::size_t w = 0; w < walls_.size(); ++w)
         skip[w] = wallRemoved_[w] || wallParams_[w].kind != BoundaryKind::ghost || wallParams_[w].rotates ||
-                  wallParams_[w].planeless; // the guard knows planes only
-    guard_.build(f_.x, f_.nSoil, wallNormal_, wallDistance_, f_.material,
-                 static_cast<int>(walls_.size()), skip);
+            wallParams_[w].planeless; // the guard knows planes only
+    guard_.build(f_.x, f_.nSoil, wallNormal_, wallDistance_, f_.material, static_cast<int>(walls_.size()), skip);
     for (std::size_t w = 0; w < walls_.size(); ++w) guard_.setVelocity(static_cast<int>(w), wallParams_[w].velocity);
 }
 
 void SphCloud::setupMaterials(const Dictionary& props) {
     const Dictionary& mats = props.subDict("materials");
     for (const auto& name : geom_.materialNames) {
-        if (!mats.isDict(name))
-            mats.error("", "no entry for material '" + name + "' used by the particles");
+        if (!mats.isDict(name)) mats.error("", "no entry for material '" + name + "' used by the particles");
         Material m;
         m.name = name;
         m.model = ConstitutiveModel::New(mats.subDict(name), geom_.dim);
@@ -170,18 +167,26 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
     const Dictionary& b = bd ? *bd : empty;
     // walls with particles, by id
     for (const auto& wname : geom_.wallNames) {
-        if (!b.isDict(wname))
-            b.error("", "no boundary model for wall '" + wname + "' (made by setParticles)");
+        if (!b.isDict(wname)) b.error("", "no boundary model for wall '" + wname + "' (made by setParticles)");
         auto model = BoundaryModel::New(b.subDict(wname), wname, geom_.spacing);
         if (model->kind() == BoundaryKind::symmetry || model->kind() == BoundaryKind::periodic)
             b.error(wname, "wall '" + wname + "' has particles: use ghostParticles or repulsive");
         WallPairParams p;
         p.kind = model->kind();
         if (auto* g = dynamic_cast<GhostParticles*>(model.get())) {
-            p.noSlip = g->noSlip(); p.betaMax = g->betaMax(); p.velocity = g->velocity(); hasGhost_ = true;
-            p.rotates = g->rotates(); p.omega = g->angularVelocityAt(0.0); p.origin = g->rotationOrigin();
+            p.noSlip = g->noSlip();
+            p.betaMax = g->betaMax();
+            p.velocity = g->velocity();
+            hasGhost_ = true;
+            p.rotates = g->rotates();
+            p.omega = g->angularVelocityAt(0.0);
+            p.origin = g->rotationOrigin();
         } else if (auto* r = dynamic_cast<Repulsive*>(model.get())) {
-            p.D = r->D(); p.r0 = r->r0(); p.p1 = r->p1(); p.p2 = r->p2(); hasRepulsive_ = true;
+            p.D = r->D();
+            p.r0 = r->r0();
+            p.p1 = r->p1();
+            p.p2 = r->p2();
+            hasRepulsive_ = true;
         }
         wallParams_.push_back(p);
         walls_.push_back(std::move(model));
@@ -189,30 +194,38 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
     wallRemoved_.assign(walls_.size(), 0);
     // planes without particles
     for (const auto& key : b.keys()) {
-        if (std::find(geom_.wallNames.begin(), geom_.wallNames.end(), key) != geom_.wallNames.end())
-            continue;
+        if (std::find(geom_.wallNames.begin(), geom_.wallNames.end(), key) != geom_.wallNames.end()) continue;
         if (!b.isDict(key)) b.error(key, "expected a sub-dictionary for boundary '" + key + "'");
         auto model = BoundaryModel::New(b.subDict(key), key, geom_.spacing);
         if (model->kind() != BoundaryKind::symmetry && model->kind() != BoundaryKind::periodic)
-            b.error(key, "boundary '" + key + "' is not a wall made by setParticles (walls: " +
-                             [&] { std::string s; for (auto& w : geom_.wallNames) s += w + " "; return s; }() +
-                             "); only symmetryPlane and periodic need no particles");
+            b.error(
+                key,
+                "boundary '" + key + "' is not a wall made by setParticles (walls: " +
+                    [&] {
+                        std::string s;
+                        for (auto& w : geom_.wallNames) s += w + " ";
+                        return s;
+                    }() +
+                    "); only symmetryPlane and periodic need no particles");
         if (auto* p = dynamic_cast<const Periodic*>(model.get())) {
             const double reach = kernel_->cutoff() + skin_;
             if (p->period() < 2 * reach)
-                b.subDict(key).error("period", "period " + std::to_string(p->period()) +
-                                                   " m is shorter than twice the kernel reach (2 x " +
-                                                   std::to_string(reach) + " m): make the box wider");
+                b.subDict(key).error("period",
+                                     "period " + std::to_string(p->period()) +
+                                         " m is shorter than twice the kernel reach (2 x " + std::to_string(reach) +
+                                         " m): make the box wider");
             // the soil must fill the period: wider, and the wrap puts particles onto others
             double lo = 1e300, hi = -1e300;
             for (std::size_t i = 0; i < f_.nSoil; ++i) {
                 const double d = p->distance(f_.x[i]);
-                lo = std::min(lo, d); hi = std::max(hi, d);
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
             }
             if (f_.nSoil > 0 && hi - lo > p->period())
-                b.subDict(key).error("period", "the soil spans " + std::to_string(hi - lo) +
-                                                   " m along the normal, more than the period " +
-                                                   std::to_string(p->period()) + " m: the faces must enclose it");
+                b.subDict(key).error("period",
+                                     "the soil spans " + std::to_string(hi - lo) +
+                                         " m along the normal, more than the period " + std::to_string(p->period()) +
+                                         " m: the faces must enclose it");
             periodic_.push_back(p);
         }
         for (const auto& t : model->imageTransforms()) imageTransforms_.push_back(t);
@@ -227,9 +240,10 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         const auto& wm = require(walls->findScalar("mass"), nw, "mass");
         for (std::size_t k = 0; k < nw; ++k) {
             if (wid[k] < 0 || wid[k] >= static_cast<long>(walls_.size()))
-                throw InputError("wall particle " + std::to_string(k) + " has wallId " +
-                                 std::to_string(wid[k]) + " outside the wall list");
-            const std::size_t i = f_.append(walls->positions[k], wm[k], 0.0, static_cast<int>(wid[k]), -1 - static_cast<long>(k));
+                throw InputError("wall particle " + std::to_string(k) + " has wallId " + std::to_string(wid[k]) +
+                                 " outside the wall list");
+            const std::size_t i =
+                f_.append(walls->positions[k], wm[k], 0.0, static_cast<int>(wid[k]), -1 - static_cast<long>(k));
             const WallPairParams& wp = wallParams_[wid[k]]; // a wall particle moves with its wall
             f_.v[i] = wp.velocity + (wp.rotates ? cross(wp.omega, walls->positions[k] - wp.origin) : Vec3{});
             wallNormal_.push_back(wn[k]);
@@ -249,8 +263,12 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             const WallPairParams& p = wallParams_[w];
             if (p.planeless && p.kind == BoundaryKind::ghost && (!p.noSlip || p.betaMax != 1.0))
-                b.subDict(geom_.wallNames[w]).error("slip", "wall '" + geom_.wallNames[w] + "' was made from a region "
-                    "(it has no wall plane): use 'slip noSlip; betaMax 1;' (its ghosts take the wall's velocity)");
+                b.subDict(geom_.wallNames[w])
+                    .error(
+                        "slip",
+                        "wall '" + geom_.wallNames[w] +
+                            "' was made from a region "
+                            "(it has no wall plane): use 'slip noSlip; betaMax 1;' (its ghosts take the wall's velocity)");
         }
         if (auto* ids = walls->findLabel("origId"))
             for (std::size_t k = 0; k < nw; ++k) f_.origId[f_.nSoil + k] = (*ids)[k];
@@ -294,7 +312,10 @@ void SphCloud::rebalanceStress() {
     // noise in the times does not make them jump)
     const std::size_t T = stressRanges_.size() - 1;
     if (T < 2 || times_.constitutiveThreads.size() < T) return;
-    if (stressBusyAtBalance_.size() < T) { stressBusyAtBalance_ = times_.constitutiveThreads; return; }
+    if (stressBusyAtBalance_.size() < T) {
+        stressBusyAtBalance_ = times_.constitutiveThreads;
+        return;
+    }
     std::vector<double> c(T);
     double total = 0;
     for (std::size_t t = 0; t < T; ++t) {
@@ -310,19 +331,24 @@ void SphCloud::rebalanceStress() {
         const double target = total * static_cast<double>(k) / static_cast<double>(T);
         while (t + 1 < T && below + c[t] < target) below += c[t++];
         const double frac = (target - below) / c[t];
-        const long split = stressRanges_[t] + static_cast<long>(frac * static_cast<double>(stressRanges_[t + 1] - stressRanges_[t]));
+        const long split =
+            stressRanges_[t] + static_cast<long>(frac * static_cast<double>(stressRanges_[t + 1] - stressRanges_[t]));
         r[k] = std::max(r[k - 1], (stressRanges_[k] + split) / 2);
     }
-    if (r != stressRanges_) setStressRanges(std::move(r));
-    else stressBusyAtBalance_ = times_.constitutiveThreads;
+    if (r != stressRanges_)
+        setStressRanges(std::move(r));
+    else
+        stressBusyAtBalance_ = times_.constitutiveThreads;
 }
 
 void SphCloud::rebalance(bool measure) {
     const int T = omp_get_max_threads();
     if (costPrefix_.size() != f_.nSoil + 1) return;
     if (measure && ranges_.size() == static_cast<std::size_t>(T) + 1 &&
-        busyAtBalance_.size() == times_.interactionThreads.size() && busyAtBalance_.size() >= static_cast<std::size_t>(T) &&
-        workAtBalance_.size() == times_.interactionWork.size() && workAtBalance_.size() >= static_cast<std::size_t>(T)) {
+        busyAtBalance_.size() == times_.interactionThreads.size() &&
+        busyAtBalance_.size() >= static_cast<std::size_t>(T) &&
+        workAtBalance_.size() == times_.interactionWork.size() &&
+        workAtBalance_.size() >= static_cast<std::size_t>(T)) {
         // cost per modelled unit that each thread measured since the last balance (the work it
         // did: its own chunks and those it took over from a slower thread)
         std::vector<double> s(T, 1.0);
@@ -343,8 +369,7 @@ void SphCloud::rebalance(bool measure) {
     evaluationsSinceBalance_ = 0;
 }
 
-template <class Body>
-void SphCloud::forSoilRanges(Body&& body) {
+template <class Body> void SphCloud::forSoilRanges(Body&& body) {
     const int T = static_cast<int>(ranges_.size()) - 1;
 #pragma omp parallel num_threads(T)
     for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads()) body(t, ranges_[t], ranges_[t + 1]);
@@ -363,13 +388,19 @@ std::vector<std::string> SphCloud::removeWalls(double time) {
         wallRemoved_[w] = 1;
         removed.push_back(walls_[w]->name());
         for (std::size_t k = 0; k < f_.nWall; ++k)
-            if (f_.material[f_.nSoil + k] == static_cast<int>(w)) { keep[f_.nSoil + k] = 0; any = true; }
+            if (f_.material[f_.nSoil + k] == static_cast<int>(w)) {
+                keep[f_.nSoil + k] = 0;
+                any = true;
+            }
     }
     if (any) {
         std::vector<Vec3> n2;
         std::vector<double> d2;
         for (std::size_t k = 0; k < f_.nWall; ++k)
-            if (keep[f_.nSoil + k]) { n2.push_back(wallNormal_[k]); d2.push_back(wallDistance_[k]); }
+            if (keep[f_.nSoil + k]) {
+                n2.push_back(wallNormal_[k]);
+                d2.push_back(wallDistance_[k]);
+            }
         f_.compact(keep);
         wallNormal_ = std::move(n2);
         wallDistance_ = std::move(d2);
@@ -448,8 +479,10 @@ void SphCloud::computeRatesAhead(double dt) {
     if (dt > 0) predictStress(dt);
     {
         Stopwatch sw(times_.interactions);
-        if (geom_.dim == 3) packState(pack3_, dt);
-        else packState(pack2_, dt);
+        if (geom_.dim == 3)
+            packState(pack3_, dt);
+        else
+            packState(pack2_, dt);
         // (the mean f^n only while the artificial-stress loop runs: some particle in tension)
         if (kernelCorrection_ == 2 || (asMeanField_ && nTensile_ > 0)) correctionPass();
         dispatchInteractions();
@@ -462,31 +495,30 @@ void SphCloud::computeRatesAhead(double dt) {
     }
 }
 
-template <int D>
-void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
+template <int D> void SphCloud::packState(std::vector<PackedParticle<D>>& pack, double dt) {
     const long nSoil = static_cast<long>(f_.nSoil), nReal = static_cast<long>(f_.nSoil + f_.nWall);
     pack.resize(f_.size());
     forSoilRanges([&](int t, long b, long e) {
-    for (long i = b; i < e; ++i) {
-        PackedParticle<D>& p = pack[i];
-        const double rho = f_.rho[i] + dt * f_.drhodt[i];
-        p.setPos(f_.x[i]);
-        p.setVel(f_.v[i] + dt * f_.dvdt[i]);
-        p.m = f_.m[i];
-        p.rho = rho;
-        p.vol = f_.m[i] / rho;
-        p.c = soundSpeed_[f_.material[i]];
-        p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
-    }
-    // walls, in even shares (the soil particle supplies the rest); walls at rest keep theirs
-    const long nWall = wallsPacked_ ? 0 : nReal - nSoil, T = static_cast<long>(ranges_.size()) - 1;
-    for (long i = nSoil + nWall * t / T; i < nSoil + nWall * (t + 1) / T; ++i) {
-        PackedParticle<D>& p = pack[i];
-        p = PackedParticle<D>{};
-        p.setPos(f_.x[i]);
-        p.setVel(f_.v[i]);
-        p.m = f_.m[i];
-    }
+        for (long i = b; i < e; ++i) {
+            PackedParticle<D>& p = pack[i];
+            const double rho = f_.rho[i] + dt * f_.drhodt[i];
+            p.setPos(f_.x[i]);
+            p.setVel(f_.v[i] + dt * f_.dvdt[i]);
+            p.m = f_.m[i];
+            p.rho = rho;
+            p.vol = f_.m[i] / rho;
+            p.c = soundSpeed_[f_.material[i]];
+            p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
+        }
+        // walls, in even shares (the soil particle supplies the rest); walls at rest keep theirs
+        const long nWall = wallsPacked_ ? 0 : nReal - nSoil, T = static_cast<long>(ranges_.size()) - 1;
+        for (long i = nSoil + nWall * t / T; i < nSoil + nWall * (t + 1) / T; ++i) {
+            PackedParticle<D>& p = pack[i];
+            p = PackedParticle<D>{};
+            p.setPos(f_.x[i]);
+            p.setVel(f_.v[i]);
+            p.m = f_.m[i];
+        }
     });
     wallsPacked_ = true; // until a wall moves (moveWalls, setWallTime) or is removed
     if (auto* as = dynamic_cast<const ArtificialStress*>(tensile_.get())) {
@@ -526,8 +558,10 @@ void SphCloud::correctionPass() {
     }
     const KernelTable* asF = asMeanField_ ? &artificialStressF_ : nullptr;
     std::vector<double>* mean = asMeanField_ ? &asMean_ : nullptr;
-    if (geom_.dim == 3) correctionMatrices<3>(f_, pack3_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
-    else correctionMatrices<2>(f_, pack2_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
+    if (geom_.dim == 3)
+        correctionMatrices<3>(f_, pack3_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
+    else
+        correctionMatrices<2>(f_, pack2_, nl_, ranges_, kernel_->table(), repulsiveWall_, Binv_, asF, mean, inverse);
     for (std::size_t i = f_.nSoil + f_.nWall; i < f_.size(); ++i) { // in order, as the records
         if (inverse) Binv_[i] = imageTransforms_[f_.imagePlane[i]].mapTensor(Binv_[f_.imageSource[i]]);
         if (mean) asMean_[i] = asMean_[f_.imageSource[i]];
@@ -560,15 +594,18 @@ void SphCloud::dispatchInteractions() {
     const bool as = tensile_->kind() == TensileInstability::Kind::artificialStress && nTensile_ > 0;
     const int key = kernelCorrection_ << 5 | as << 4 | (geom_.dim == 3) << 3 | av << 2 | g << 1 | r;
     switch (key) {
-#define SGF_CASE(K, S, D, A, G, R) \
-    case (K << 5 | S << 4 | (D == 3) << 3 | A << 2 | G << 1 | R): \
-        interact<D, A, G, R, S, K>(f_, pack##D##_, nl_, ranges_, in); break;
+#define SGF_CASE(K, S, D, A, G, R)                                                                                     \
+    case (K << 5 | S << 4 | (D == 3) << 3 | A << 2 | G << 1 | R):                                                      \
+        interact<D, A, G, R, S, K>(f_, pack##D##_, nl_, ranges_, in);                                                  \
+        break;
+// clang-format off
 #define SGF_CASES(K, S) \
         SGF_CASE(K, S, 2, 0, 0, 0) SGF_CASE(K, S, 2, 0, 0, 1) SGF_CASE(K, S, 2, 0, 1, 0) SGF_CASE(K, S, 2, 0, 1, 1) \
         SGF_CASE(K, S, 2, 1, 0, 0) SGF_CASE(K, S, 2, 1, 0, 1) SGF_CASE(K, S, 2, 1, 1, 0) SGF_CASE(K, S, 2, 1, 1, 1) \
         SGF_CASE(K, S, 3, 0, 0, 0) SGF_CASE(K, S, 3, 0, 0, 1) SGF_CASE(K, S, 3, 0, 1, 0) SGF_CASE(K, S, 3, 0, 1, 1) \
         SGF_CASE(K, S, 3, 1, 0, 0) SGF_CASE(K, S, 3, 1, 0, 1) SGF_CASE(K, S, 3, 1, 1, 0) SGF_CASE(K, S, 3, 1, 1, 1)
         SGF_CASES(0, 0) SGF_CASES(0, 1) SGF_CASES(1, 0) SGF_CASES(1, 1) SGF_CASES(2, 0) SGF_CASES(2, 1)
+// clang-format on
 #undef SGF_CASES
 #undef SGF_CASE
     }
@@ -577,11 +614,12 @@ void SphCloud::dispatchInteractions() {
 std::string SphCloud::loopVariant() const {
     std::ostringstream s;
     s << geom_.dim << "-D, viscosity " << (viscosity_->active() ? "on" : "off") << ", ghost walls "
-      << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off")
-      << ", symmetry planes " << (imageBoundaries_.size() - periodic_.size()) << ", periodic "
-      << periodic_.size() << ", tensile instability " << tensile_->describe()
-      << ", kernel gradient correction "
-      << (kernelCorrection_ == 2 ? "full (velocity gradient and momentum)" : kernelCorrection_ ? "velocity gradient" : "off");
+      << (hasGhost_ ? "on" : "off") << ", repulsive walls " << (hasRepulsive_ ? "on" : "off") << ", symmetry planes "
+      << (imageBoundaries_.size() - periodic_.size()) << ", periodic " << periodic_.size() << ", tensile instability "
+      << tensile_->describe() << ", kernel gradient correction "
+      << (kernelCorrection_ == 2  ? "full (velocity gradient and momentum)"
+              : kernelCorrection_ ? "velocity gradient"
+                                  : "off");
     return s.str();
 }
 
@@ -598,7 +636,8 @@ void SphCloud::updateThreadStress(int t, double dt) {
 }
 
 void SphCloud::sizeStressTimers() {
-    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1), 0.0);
+    times_.constitutiveThreads.resize(std::max<std::size_t>(times_.constitutiveThreads.size(), ranges_.size() - 1),
+                                      0.0);
 }
 
 void SphCloud::kick(double dt) {
@@ -615,7 +654,8 @@ void SphCloud::updateStress(double dt) {
 void SphCloud::keepMidpointStress() {
     Stopwatch sw(times_.constitutive);
     sigmaRotated_.resize(f_.nSoil);
-    forSoilRanges([&](int, long b, long e) { std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, sigmaRotated_.begin() + b); });
+    forSoilRanges(
+        [&](int, long b, long e) { std::copy(f_.sigma.begin() + b, f_.sigma.begin() + e, sigmaRotated_.begin() + b); });
 }
 
 void SphCloud::updateStressSplit(double dt, bool midpoint) {
@@ -882,8 +922,13 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
         if (v2Max[m] >= 0 && !corrected) cMax = std::max(cMax, soundSpeed_[m] + std::sqrt(v2Max[m]));
         v2All = std::max(v2All, v2Max[m]);
     }
-    s.cMax = cMax; s.aMax = std::sqrt(a2Max); s.moved = moved;
-    s.vMax = std::sqrt(v2All); s.kinetic = 0.5 * mv2; s.gravityWork = work; s.finite = !bad;
+    s.cMax = cMax;
+    s.aMax = std::sqrt(a2Max);
+    s.moved = moved;
+    s.vMax = std::sqrt(v2All);
+    s.kinetic = 0.5 * mv2;
+    s.gravityWork = work;
+    s.finite = !bad;
     return hits;
 }
 
@@ -892,7 +937,9 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter, Health* heal
     double vMax = checks_.vMax, kinetic = checks_.kinetic, work = checks_.gravityWork;
     bool finite = checks_.finite;
     if (!checks_.boundsValid) {
-        cMax = 0; aMax = 0; work = 0;
+        cMax = 0;
+        aMax = 0;
+        work = 0;
         double v2Max = 0, mv2 = 0;
         bool bad = false;
         const long n = static_cast<long>(f_.nSoil);
@@ -918,7 +965,6 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter, Health* heal
     return std::min(dtC, dtF);
 }
 
-
 int SphCloud::wallIndex(const std::string& wallName) const {
     for (std::size_t w = 0; w < geom_.wallNames.size(); ++w)
         if (geom_.wallNames[w] == wallName && !wallRemoved_[w]) return static_cast<int>(w);
@@ -930,7 +976,10 @@ SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
     const long nSoil = static_cast<long>(f_.nSoil);
     const long wallBegin = nSoil, wallEnd = nSoil + static_cast<long>(f_.nWall);
     for (long j = wallBegin; j < wallEnd; ++j)
-        if (f_.material[j] == wallId) { ++load.nParticles; load.centroid += f_.x[j]; }
+        if (f_.material[j] == wallId) {
+            ++load.nParticles;
+            load.centroid += f_.x[j];
+        }
     if (load.nParticles == 0) return load;
     load.centroid = (1.0 / static_cast<double>(load.nParticles)) * load.centroid;
     if (nl_.nCentres() != f_.nSoil) return load; // no neighbour lists yet: no load
@@ -963,8 +1012,12 @@ SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
                 }
             }
             const Vec3 arm = f_.x[j] - origin, t = cross(arm, -1.0 * onSoil);
-            fx -= onSoil.x; fy -= onSoil.y; fz -= onSoil.z;
-            tx += t.x; ty += t.y; tz += t.z;
+            fx -= onSoil.x;
+            fy -= onSoil.y;
+            fz -= onSoil.z;
+            tx += t.x;
+            ty += t.y;
+            tz += t.z;
         }
     }
     load.force = {fx, fy, fz};
@@ -993,7 +1046,9 @@ CloudData SphCloud::soilData() const {
     std::vector<long> mat(n), ids(n);
     std::vector<Vec3> disp(n);
     for (std::size_t i = 0; i < n; ++i) {
-        mat[i] = f_.material[i]; ids[i] = f_.origId[i]; disp[i] = f_.x[i] - f_.x0[i];
+        mat[i] = f_.material[i];
+        ids[i] = f_.origId[i];
+        disp[i] = f_.x[i] - f_.x0[i];
     }
     c.labelFields = {{"material", mat}, {"origId", ids}};
     c.scalarFields = {{"rho", std::vector<double>(f_.rho.begin(), f_.rho.begin() + n)},
@@ -1016,12 +1071,14 @@ CloudData SphCloud::wallsData() const {
     const std::size_t b = f_.nSoil, n = f_.nWall;
     c.positions.assign(f_.x.begin() + b, f_.x.begin() + b + n);
     std::vector<long> wid(n), ids(n);
-    for (std::size_t k = 0; k < n; ++k) { wid[k] = f_.material[b + k]; ids[k] = f_.origId[b + k]; }
+    for (std::size_t k = 0; k < n; ++k) {
+        wid[k] = f_.material[b + k];
+        ids[k] = f_.origId[b + k];
+    }
     c.labelFields = {{"wallId", wid}, {"origId", ids}};
     c.scalarFields = {{"wallDistance", wallDistance_},
                       {"mass", std::vector<double>(f_.m.begin() + b, f_.m.begin() + b + n)}};
-    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin() + b, f_.v.begin() + b + n)},
-                      {"wallNormal", wallNormal_}};
+    c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin() + b, f_.v.begin() + b + n)}, {"wallNormal", wallNormal_}};
     return c;
 }
 

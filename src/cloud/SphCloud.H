@@ -48,23 +48,24 @@ class Periodic;
 /// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
 struct CloudGeometry {
     int dim = 2;
-    double spacing = 0;                     ///< particle spacing dx [m]
+    double spacing = 0; ///< particle spacing dx [m]
     std::vector<std::string> materialNames; ///< material index -> name
-    std::vector<std::string> wallNames;     ///< wall id -> name
+    std::vector<std::string> wallNames; ///< wall id -> name
 };
 
 /// Wall-clock seconds spent per phase.
 struct PhaseTimes {
     double neighbour = 0, interactions = 0, constitutive = 0, integration = 0;
     std::vector<double> interactionThreads; ///< busy seconds of each thread in the pair loop
-    std::vector<double> interactionWork;    ///< modelled pair work each thread did (pairCostPrefix units)
-    std::vector<double> constitutiveThreads; ///< busy seconds of each thread in the constitutive updates (they balance stressRanges_)
+    std::vector<double> interactionWork; ///< modelled pair work each thread did (pairCostPrefix units)
+    std::vector<double>
+        constitutiveThreads; ///< busy seconds of each thread in the constitutive updates (they balance stressRanges_)
 };
 
 class SphCloud : public IntegrableSystem {
 public:
-    SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom,
-             const CloudData& soil, const CloudData* walls);
+    SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom, const CloudData& soil,
+             const CloudData* walls);
 
     // ---- time stepping ----
     /// Remove walls whose time has come; returns the names removed.
@@ -75,10 +76,10 @@ public:
     void evolve(double dt);
     /// What the stable-step evaluation saw of the soil on its way (the run's guards, sphGeoFoam).
     struct Health {
-        double vMax = 0;     ///< largest speed [m/s]
-        double kinetic = 0;  ///< kinetic energy sum m |U|^2 / 2 [J] (per metre of depth in 2-D)
+        double vMax = 0; ///< largest speed [m/s]
+        double kinetic = 0; ///< kinetic energy sum m |U|^2 / 2 [J] (per metre of depth in 2-D)
         double gravityWork = 0; ///< work of gravity since the particles were made, sum m g.(x - x0) [J]
-        bool finite = true;  ///< every U and dU/dt finite and every rho positive
+        bool finite = true; ///< every U and dU/dt finite and every rho positive
     };
     /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); with `kernelGradientCorrection
     /// full` c is scaled by sqrt(lambda_max(B^-1)) per particle. `limiter` says which; `health`
@@ -138,7 +139,11 @@ public:
     // ---- access ----
     const std::string& name() const { return name_; }
     const ParticleFields& fields() const { return f_; }
-    ParticleFields& fields() { checks_ = StepChecks{}; wallsPacked_ = false; return f_; } // a change from outside: nothing gathered holds
+    ParticleFields& fields() {
+        checks_ = StepChecks{};
+        wallsPacked_ = false;
+        return f_;
+    } // a change from outside: nothing gathered holds
     const CloudGeometry& geometry() const { return geom_; }
     int dim() const { return geom_.dim; }
     double h() const { return h_; }
@@ -153,7 +158,11 @@ public:
     /// (a ghost's stress is its soil partner's, as in the pair loop; a repulsive wall takes
     /// minus its push; with `kernelGradientCorrection full` the corrected pair force), summed over
     /// the wall's particles; torque about `origin`.
-    struct WallLoad { Vec3 force, torque; long nParticles = 0; Vec3 centroid; };
+    struct WallLoad {
+        Vec3 force, torque;
+        long nParticles = 0;
+        Vec3 centroid;
+    };
     WallLoad wallLoad(int wallId, const Vec3& origin) const;
     /// Wall id of a wall name, or -1.
     int wallIndex(const std::string& wallName) const;
@@ -202,22 +211,22 @@ private:
     std::unique_ptr<Integrator> integrator_;
     std::unique_ptr<ArtificialViscosity> viscosity_;
     std::unique_ptr<TensileInstability> tensile_;
-    KernelTable artificialStressF_;  ///< (W(r)/W(dx))^n against r^2
-    std::vector<SymmTensor> R_;      ///< artificial stress per particle
+    KernelTable artificialStressF_; ///< (W(r)/W(dx))^n against r^2
+    std::vector<SymmTensor> R_; ///< artificial stress per particle
     std::vector<SymmTensor> sigmaRotated_; ///< stress the split rotation term uses (Eq. 3-58, 3-59d)
     std::vector<Vec3> spinKept_;
-    long nTensile_ = 0;              ///< particles with a tensile principal stress (last evaluation)
+    long nTensile_ = 0; ///< particles with a tensile principal stress (last evaluation)
     SurfaceLoads surfaceLoads_;
     std::vector<Material> materials_;
     std::vector<double> soundSpeed_; ///< per material
-    std::vector<std::unique_ptr<BoundaryModel>> walls_;      ///< per wall id
+    std::vector<std::unique_ptr<BoundaryModel>> walls_; ///< per wall id
     std::vector<std::unique_ptr<BoundaryModel>> imageBoundaries_; ///< symmetry planes, periodic pairs
-    std::vector<ImageTransform> imageTransforms_;  ///< theirs, in order (f_.imagePlane indexes it)
+    std::vector<ImageTransform> imageTransforms_; ///< theirs, in order (f_.imagePlane indexes it)
     std::vector<const Periodic*> periodic_;
     void wrapPeriodic();
     std::vector<WallPairParams> wallParams_;
     std::vector<char> wallRemoved_;
-    std::vector<Vec3> wallNormal_;   ///< per wall particle
+    std::vector<Vec3> wallNormal_; ///< per wall particle
     std::vector<double> wallDistance_;
     std::vector<int> imageCount_;
     NeighbourList nl_;
@@ -225,8 +234,8 @@ private:
     long wallCorrections_ = 0;
     void rebuildGuard();
     std::vector<long> ranges_; ///< centres per thread for the interaction loop
-    std::vector<double> costPrefix_;    ///< modelled pair work per centre (prefix sums)
-    std::vector<double> threadScale_;   ///< measured cost per modelled unit, per thread
+    std::vector<double> costPrefix_; ///< modelled pair work per centre (prefix sums)
+    std::vector<double> threadScale_; ///< measured cost per modelled unit, per thread
     std::vector<double> busyAtBalance_; ///< thread busy times at the last balance
     std::vector<double> workAtBalance_; ///< thread work (modelled units) at the last balance
     /// soil indices per thread for the constitutive update: contiguous like ranges_, but balanced
@@ -256,12 +265,12 @@ private:
         bool boundsValid = false; ///< cMax, aMax, vMax, finite are those of the state now
         double cMax = 0, aMax = 0, vMax = 0, kinetic = 0, gravityWork = 0;
         bool finite = true;
-        bool movedKnown = false;  ///< moved answers needsRebuild for the positions now
+        bool movedKnown = false; ///< moved answers needsRebuild for the positions now
         bool moved = false;
     };
     StepChecks checks_;
     bool wallMovedFar_ = false; ///< moveWalls: a moved wall particle is past half the skin
-    bool wallsPacked_ = false;  ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
+    bool wallsPacked_ = false; ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     void kickRange(double dt, long b, long e);
@@ -279,21 +288,21 @@ private:
     void restoreStress(const StressSnapshot& snap);
     void updateStressNoTimer(double dt);
     StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
-    StressSnapshot saved0_;     ///< saveState() of two-stage integrators
+    StressSnapshot saved0_; ///< saveState() of two-stage integrators
     Vec3 gravity_;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
     double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)
     double soilMass_ = 0, energyFloor_ = 0, surfaceWork_ = 0;
     void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
-    double fastestWall();      ///< wallSpeedMax_, brought up to date
+    double fastestWall(); ///< wallSpeedMax_, brought up to date
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
     bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
-    int kernelCorrection_ = 0;          ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
-    std::vector<SymmTensor> Binv_;      ///< B^-1 per particle (kernelCorrection_ 2)
-    std::vector<char> repulsiveWall_;   ///< per wall id
-    std::vector<char> wallAtRest_;      ///< per wall id: at rest, its particles already set so (drift skips them)
-    std::vector<double> asMean_;        ///< mean f^n per particle (artificialStress removeMeanField)
+    int kernelCorrection_ = 0; ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
+    std::vector<SymmTensor> Binv_; ///< B^-1 per particle (kernelCorrection_ 2)
+    std::vector<char> repulsiveWall_; ///< per wall id
+    std::vector<char> wallAtRest_; ///< per wall id: at rest, its particles already set so (drift skips them)
+    std::vector<double> asMean_; ///< mean f^n per particle (artificialStress removeMeanField)
     bool asMeanField_ = false;
     void correctionPass();
     PhaseTimes times_;

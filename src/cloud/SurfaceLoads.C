@@ -30,8 +30,8 @@ SurfaceLoads::SurfaceLoads(const Dictionary& d, const ParticleFields& f, double 
         }
         if (count == 0) l.error("min", "no soil particle starts inside the box of load '" + name + "'");
         std::ostringstream s;
-        s << "surface load '" << name << "': pressure " << p << " Pa on " << count << " particles ("
-          << count * area << (dim == 3 ? " m^2)" : " m^2 per m)");
+        s << "surface load '" << name << "': pressure " << p << " Pa on " << count << " particles (" << count * area
+          << (dim == 3 ? " m^2)" : " m^2 per m)");
         notes_.push_back(s.str());
     }
 }

@@ -5,8 +5,7 @@
 
 namespace sgf {
 
-FunctionObject::FunctionObject(const std::string& name, const Dictionary& d,
-                               const FunctionObjectContext& ctx)
+FunctionObject::FunctionObject(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
     : name_(name), ctx_(ctx), interval_(d.getOrDefault<long>("executeInterval", 1)) {
     if (interval_ < 1) d.error("executeInterval", "executeInterval must be >= 1");
 }

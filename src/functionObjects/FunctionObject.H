@@ -39,8 +39,7 @@ struct FunctionObjectContext {
 
 class FunctionObject {
 public:
-    using Registry = sgf::Registry<FunctionObject, const std::string&, const Dictionary&,
-                                   const FunctionObjectContext&>;
+    using Registry = sgf::Registry<FunctionObject, const std::string&, const Dictionary&, const FunctionObjectContext&>;
     FunctionObject(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx);
     virtual ~FunctionObject() = default;
     const std::string& name() const { return name_; }

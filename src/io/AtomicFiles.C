@@ -57,8 +57,8 @@ void writeFileAtomic(const fs::path& file, const std::string& contents) {
     fs::create_directories(dir, ec);
     if (ec) throw RunError("cannot create folder '" + dir.string() + "': " + ec.message());
 
-    const fs::path tmp = dir / ("." + file.filename().string() + ".tmp-" + pidTag() + "-" +
-                                std::to_string(tempCounter++));
+    const fs::path tmp =
+        dir / ("." + file.filename().string() + ".tmp-" + pidTag() + "-" + std::to_string(tempCounter++));
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0) ioFail("create", tmp, errno);
     const char* p = contents.data();
@@ -118,8 +118,10 @@ void syncTree(const fs::path& dir) {
     for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         const auto st = it->symlink_status(ec);
         if (ec) break;
-        if (fs::is_regular_file(st)) fsyncPath(it->path(), false);
-        else if (fs::is_directory(st)) fsyncPath(it->path(), true);
+        if (fs::is_regular_file(st))
+            fsyncPath(it->path(), false);
+        else if (fs::is_directory(st))
+            fsyncPath(it->path(), true);
     }
     if (ec) throw RunError("cannot walk folder '" + dir.string() + "': " + ec.message());
     fsyncPath(dir, true);
@@ -141,8 +143,7 @@ void replaceDirectoryAtomic(const fs::path& from, const fs::path& to) {
         return;
     }
     const int e = errno;
-    if (e != EINVAL && e != ENOSYS && e != ENOTSUP && e != EOPNOTSUPP)
-        ioFail("swap folder into", to, e);
+    if (e != EINVAL && e != ENOSYS && e != ENOTSUP && e != EOPNOTSUPP) ioFail("swap folder into", to, e);
 
     // Fallback: old aside, new in, old deleted (restored if the move fails).
     const fs::path aside = parent / ("." + to.filename().string() + ".old-" + pidTag());

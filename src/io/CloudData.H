@@ -26,13 +26,10 @@ struct CloudData {
     const std::vector<long>* findLabel(const std::string& n) const { return find(labelFields, n); }
     const std::vector<double>* findScalar(const std::string& n) const { return find(scalarFields, n); }
     const std::vector<Vec3>* findVector(const std::string& n) const { return find(vectorFields, n); }
-    const std::vector<SymmTensor>* findSymmTensor(const std::string& n) const {
-        return find(symmTensorFields, n);
-    }
+    const std::vector<SymmTensor>* findSymmTensor(const std::string& n) const { return find(symmTensorFields, n); }
 
 private:
-    template <class V>
-    static const typename V::value_type::second_type* find(const V& v, const std::string& n) {
+    template <class V> static const typename V::value_type::second_type* find(const V& v, const std::string& n) {
         for (const auto& p : v)
             if (p.first == n) return &p.second;
         return nullptr;

@@ -47,8 +47,7 @@ std::size_t bodySize(std::size_t n, int nc, const WriteFormat& f) {
     return 64 + n * (f.binary ? 8 * nc + 6 : nc * (f.precision + 9) + 4);
 }
 
-template <class T>
-void fieldBody(std::string& s, const std::vector<T>& v, const WriteFormat& f) {
+template <class T> void fieldBody(std::string& s, const std::vector<T>& v, const WriteFormat& f) {
     s.reserve(s.size() + bodySize(v.size(), nComp(T()), f));
     appendLabel(s, static_cast<long>(v.size()));
     s += "\n(";
@@ -111,23 +110,20 @@ void positionsBody(std::string& s, const std::vector<Vec3>& p, const WriteFormat
     s += ")\n";
 }
 
-template <class V>
-void checkFields(const V& fields, const CloudData& c, std::set<std::string>& seen) {
+template <class V> void checkFields(const V& fields, const CloudData& c, std::set<std::string>& seen) {
     for (const auto& [name, vals] : fields) {
         checkName(name, "field");
         if (name == "positions" || !seen.insert(name).second)
             throw RunError("cloud '" + c.name + "': duplicate or reserved field name '" + name + "'");
         if (vals.size() != c.size())
-            throw RunError("cloud '" + c.name + "': field '" + name + "' has " +
-                           std::to_string(vals.size()) + " values for " + std::to_string(c.size()) +
-                           " particles");
+            throw RunError("cloud '" + c.name + "': field '" + name + "' has " + std::to_string(vals.size()) +
+                           " values for " + std::to_string(c.size()) + " particles");
     }
 }
 
 } // namespace
 
-void writeFoamCloud(const fs::path& timeDir, const CloudData& c, const WriteFormat& f,
-                    const std::string& timeName) {
+void writeFoamCloud(const fs::path& timeDir, const CloudData& c, const WriteFormat& f, const std::string& timeName) {
     checkName(c.name, "cloud");
     std::set<std::string> seen;
     checkFields(c.labelFields, c, seen);
@@ -155,10 +151,8 @@ void writeFoamCloud(const fs::path& timeDir, const CloudData& c, const WriteForm
     put("Cloud<passiveParticle>", "positions", [&](std::string& o) { positionsBody(o, c.positions, f); });
     for (const auto& [n, v] : c.labelFields)
         put("labelField", n, [&](std::string& o) { labelBody(o, v, f, c.name + "/" + n); });
-    for (const auto& [n, v] : c.scalarFields)
-        put("scalarField", n, [&](std::string& o) { fieldBody(o, v, f); });
-    for (const auto& [n, v] : c.vectorFields)
-        put("vectorField", n, [&](std::string& o) { fieldBody(o, v, f); });
+    for (const auto& [n, v] : c.scalarFields) put("scalarField", n, [&](std::string& o) { fieldBody(o, v, f); });
+    for (const auto& [n, v] : c.vectorFields) put("vectorField", n, [&](std::string& o) { fieldBody(o, v, f); });
     for (const auto& [n, v] : c.symmTensorFields)
         put("symmTensorField", n, [&](std::string& o) { fieldBody(o, v, f); });
 
@@ -192,8 +186,7 @@ CloudData readFoamCloud(const fs::path& timeDir, const std::string& cloudName) {
     for (const fs::path& file : files) {
         FoamFileReader r(file);
         const std::string& cls = r.header().className;
-        const std::string name = r.header().object.empty() ? file.filename().string()
-                                                           : r.header().object;
+        const std::string name = r.header().object.empty() ? file.filename().string() : r.header().object;
         std::size_t n = 0;
         if (cls == "labelField") {
             c.labelFields.emplace_back(name, r.readLabelList());
@@ -256,15 +249,16 @@ void writeBoundingMesh(const fs::path& caseDir, Vec3 lo, Vec3 hi) {
         writeFile(tmp / "faces",
                   foamFileHeader("faceList", loc, "faces") +
                       "6\n(\n4(0 2 3 1)\n4(4 5 7 6)\n4(0 4 6 2)\n4(1 3 7 5)\n4(0 1 5 4)\n"
-                      "4(2 6 7 3)\n)\n" + foot);
+                      "4(2 6 7 3)\n)\n" +
+                      foot);
         writeFile(tmp / "owner", foamFileHeader("labelList", loc, "owner", false, note) + "6{0}\n" + foot);
-        writeFile(tmp / "neighbour",
-                  foamFileHeader("labelList", loc, "neighbour", false, note) + "0()\n" + foot);
+        writeFile(tmp / "neighbour", foamFileHeader("labelList", loc, "neighbour", false, note) + "0()\n" + foot);
         writeFile(tmp / "boundary",
                   foamFileHeader("polyBoundaryMesh", loc, "boundary") +
                       "1\n(\n    walls\n    {\n        type            wall;\n"
                       "        inGroups        1(wall);\n        nFaces          6;\n"
-                      "        startFace       0;\n    }\n)\n" + foot);
+                      "        startFace       0;\n    }\n)\n" +
+                      foot);
         syncTree(tmp);
         replaceDirectoryAtomic(tmp, constant / "polyMesh");
     } catch (...) {
@@ -305,11 +299,11 @@ void writeFoamSystemStubs(const fs::path& caseDir) {
         writeFileAtomic(sys / "fvSchemes",
                         foamFileHeader("dictionary", "system", "fvSchemes") +
                             "ddtSchemes {}\ngradSchemes {}\ndivSchemes {}\nlaplacianSchemes {}\n"
-                            "interpolationSchemes {}\nsnGradSchemes {}\n" + foamFileFooter());
+                            "interpolationSchemes {}\nsnGradSchemes {}\n" +
+                            foamFileFooter());
     if (!fs::exists(sys / "fvSolution"))
         writeFileAtomic(sys / "fvSolution",
-                        foamFileHeader("dictionary", "system", "fvSolution") + "solvers {}\n" +
-                            foamFileFooter());
+                        foamFileHeader("dictionary", "system", "fvSolution") + "solvers {}\n" + foamFileFooter());
 }
 
 std::vector<std::pair<double, std::string>> listTimeFolders(const fs::path& caseDir) {
@@ -322,8 +316,7 @@ std::vector<std::pair<double, std::string>> listTimeFolders(const fs::path& case
         const char c0 = n[0];
         const char c1 = n.size() > 1 ? n[1] : '\0';
         const bool looksNumeric = std::isdigit(static_cast<unsigned char>(c0)) ||
-                                  ((c0 == '-' || c0 == '+' || c0 == '.') &&
-                                   (std::isdigit(static_cast<unsigned char>(c1)) || c1 == '.'));
+            ((c0 == '-' || c0 == '+' || c0 == '.') && (std::isdigit(static_cast<unsigned char>(c1)) || c1 == '.'));
         if (!looksNumeric) continue;
         char* stop = nullptr;
         const double v = std::strtod(n.c_str(), &stop);

@@ -48,8 +48,8 @@ struct WriteFormat {
 /// the headers' `location`; empty -> the folder name of `timeDir` (a
 /// TimeFolderTransaction temp name is recognised). Throws RunError on I/O
 /// failure or a label outside int32.
-void writeFoamCloud(const std::filesystem::path& timeDir, const CloudData& c,
-                    const WriteFormat& f, const std::string& timeName = "");
+void writeFoamCloud(const std::filesystem::path& timeDir, const CloudData& c, const WriteFormat& f,
+                    const std::string& timeName = "");
 
 /// Read `<timeDir>/lagrangian/<cloudName>`: positions and every field file in
 /// the folder whose class is labelField, scalarField, vectorField or
@@ -66,8 +66,7 @@ void writeBoundingMesh(const std::filesystem::path& caseDir, Vec3 lo, Vec3 hi);
 
 /// Bounding box of the positions of `clouds`, grown by `pad` times its
 /// largest extent on every side (foamToVTK snaps outside particles).
-std::pair<Vec3, Vec3> paddedBoundingBox(const std::vector<const CloudData*>& clouds,
-                                        double pad = 0.05);
+std::pair<Vec3, Vec3> paddedBoundingBox(const std::vector<const CloudData*>& clouds, double pad = 0.05);
 
 /// Create an empty <case>/case.foam if there is none (ParaView opens it).
 void writeCaseFoam(const std::filesystem::path& caseDir);

@@ -20,14 +20,13 @@ namespace sgf {
 
 // ----------------------------------------------------------------- writing
 
-std::string foamFileHeader(const std::string& className, const std::string& location,
-                           const std::string& object, bool binary, const std::string& note) {
-    std::string h =
-        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
-        "| sphGeoFoam: smoothed particle hydrodynamics for soils, OpenFOAM-style      |\n"
-        "\\*---------------------------------------------------------------------------*/\n"
-        "FoamFile\n{\n"
-        "    version     2.0;\n";
+std::string foamFileHeader(const std::string& className, const std::string& location, const std::string& object,
+                           bool binary, const std::string& note) {
+    std::string h = "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+                    "| sphGeoFoam: smoothed particle hydrodynamics for soils, OpenFOAM-style      |\n"
+                    "\\*---------------------------------------------------------------------------*/\n"
+                    "FoamFile\n{\n"
+                    "    version     2.0;\n";
     h += binary ? "    format      binary;\n" : "    format      ascii;\n";
     h += "    arch        \"LSB;label=32;scalar=64\";\n";
     h += "    class       " + className + ";\n";
@@ -44,8 +43,7 @@ const char* foamFileFooter() {
 
 void appendScalar(std::string& out, double v, int precision) {
     char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general,
-                                 precision < 1 ? 1 : precision);
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision < 1 ? 1 : precision);
     out.append(buf, r.ptr);
 }
 
@@ -79,15 +77,11 @@ std::string slurp(const fs::path& file, std::size_t maxBytes = std::string::npos
     return s;
 }
 
-bool isDelim(char c) {
-    return std::isspace(static_cast<unsigned char>(c)) || std::strchr("(){};\"/", c) != nullptr;
-}
+bool isDelim(char c) { return std::isspace(static_cast<unsigned char>(c)) || std::strchr("(){};\"/", c) != nullptr; }
 
 } // namespace
 
-FoamFileReader::FoamFileReader(const fs::path& file) : buf_(slurp(file)), name_(file.string()) {
-    parseHeader();
-}
+FoamFileReader::FoamFileReader(const fs::path& file) : buf_(slurp(file)), name_(file.string()) { parseHeader(); }
 
 FoamFileReader::FoamFileReader(std::string contents, std::string name)
     : buf_(std::move(contents)), name_(std::move(name)) {
@@ -103,8 +97,11 @@ void FoamFileReader::fail(const std::string& msg) const {
 void FoamFileReader::skipWs() {
     while (pos_ < buf_.size()) {
         const char c = buf_[pos_];
-        if (c == '\n') { ++line_; ++pos_; }
-        else if (std::isspace(static_cast<unsigned char>(c))) ++pos_;
+        if (c == '\n') {
+            ++line_;
+            ++pos_;
+        } else if (std::isspace(static_cast<unsigned char>(c)))
+            ++pos_;
         else if (c == '/' && pos_ + 1 < buf_.size() && buf_[pos_ + 1] == '/') {
             while (pos_ < buf_.size() && buf_[pos_] != '\n') ++pos_;
         } else if (c == '/' && pos_ + 1 < buf_.size() && buf_[pos_ + 1] == '*') {
@@ -112,7 +109,8 @@ void FoamFileReader::skipWs() {
             if (e == std::string::npos) fail("unterminated /* comment");
             for (std::size_t i = pos_; i < e; ++i) line_ += buf_[i] == '\n';
             pos_ = e + 2;
-        } else break;
+        } else
+            break;
     }
 }
 
@@ -172,8 +170,7 @@ void FoamFileReader::parseHeader() {
     hdr_.object = get("object");
     hdr_.location = get("location");
     const std::string arch = get("arch");
-    if (arch.find("MSB") != std::string::npos && hdr_.binary())
-        fail("big-endian (MSB) binary files are not supported");
+    if (arch.find("MSB") != std::string::npos && hdr_.binary()) fail("big-endian (MSB) binary files are not supported");
     auto bits = [&](const char* key, int def) {
         const auto p = arch.find(key);
         if (p == std::string::npos) return def;
@@ -220,29 +217,40 @@ double FoamFileReader::readScalar() {
 
 void FoamFileReader::readRaw(void* dst, std::size_t n) {
     if (buf_.size() - pos_ < n) {
-        fail("binary data truncated: need " + std::to_string(n) + " bytes, " +
-             std::to_string(buf_.size() - pos_) + " left");
+        fail("binary data truncated: need " + std::to_string(n) + " bytes, " + std::to_string(buf_.size() - pos_) +
+             " left");
     }
     std::memcpy(dst, buf_.data() + pos_, n);
     pos_ += n;
 }
 
 double FoamFileReader::rawScalar() {
-    if (hdr_.scalarBytes == 8) { double d; readRaw(&d, 8); return d; }
-    float f; readRaw(&f, 4); return f;
+    if (hdr_.scalarBytes == 8) {
+        double d;
+        readRaw(&d, 8);
+        return d;
+    }
+    float f;
+    readRaw(&f, 4);
+    return f;
 }
 
 long FoamFileReader::rawLabel() {
-    if (hdr_.labelBytes == 8) { std::int64_t l; readRaw(&l, 8); return static_cast<long>(l); }
-    std::int32_t l; readRaw(&l, 4); return l;
+    if (hdr_.labelBytes == 8) {
+        std::int64_t l;
+        readRaw(&l, 8);
+        return static_cast<long>(l);
+    }
+    std::int32_t l;
+    readRaw(&l, 4);
+    return l;
 }
 
 void FoamFileReader::expectEnd() {
     if (peek() >= 0) fail(std::string("unexpected '") + buf_[pos_] + "' after the list");
 }
 
-template <class T, class One>
-std::vector<T> FoamFileReader::readList(One one) {
+template <class T, class One> std::vector<T> FoamFileReader::readList(One one) {
     pos_ = bodyStart_;
     const long n = readLabel();
     if (n < 0) fail("negative list size " + std::to_string(n));
@@ -313,7 +321,7 @@ std::vector<Vec3> FoamFileReader::readPositionsList() {
         if (binary()) {
             for (int k = 0; k < 3; ++k) v[k] = rawScalar();
             (void)rawLabel(); // celli
-                expect(')');
+            expect(')');
         } else {
             for (int k = 0; k < 3; ++k) v[k] = readScalar();
             expect(')');

@@ -30,9 +30,8 @@ namespace sgf {
 /// Banner, `FoamFile { version format arch class [note] location object }` and
 /// the separator line. `binary` selects `format binary;`; arch is always
 /// "LSB;label=32;scalar=64".
-std::string foamFileHeader(const std::string& className, const std::string& location,
-                           const std::string& object, bool binary = false,
-                           const std::string& note = "");
+std::string foamFileHeader(const std::string& className, const std::string& location, const std::string& object,
+                           bool binary = false, const std::string& note = "");
 
 /// Trailing `// ****` line OpenFOAM puts at the end of every file.
 const char* foamFileFooter();
@@ -40,16 +39,14 @@ const char* foamFileFooter();
 /// Append v as printf("%.*g", precision, v) (precision clamped to >= 1).
 void appendScalar(std::string& out, double v, int precision);
 void appendLabel(std::string& out, long v);
-inline void appendRaw(std::string& out, const void* p, std::size_t n) {
-    out.append(static_cast<const char*>(p), n);
-}
+inline void appendRaw(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
 
 // ----------------------------------------------------------------- reading
 
 struct FoamHeader {
     std::map<std::string, std::string> entries; ///< raw values, quotes removed
     std::string format = "ascii", className, object, location;
-    int labelBytes = 4;  ///< from arch "label=32|64"
+    int labelBytes = 4; ///< from arch "label=32|64"
     int scalarBytes = 8; ///< from arch "scalar=32|64"
     bool binary() const { return format == "binary"; }
 };
@@ -68,15 +65,15 @@ public:
 
     [[noreturn]] void fail(const std::string& msg) const;
 
-    void skipWs();                 ///< whitespace and // /* */ comments
-    int peek();                    ///< next char after skipWs(), or -1 at end
-    void expect(char c);           ///< skipWs() then that char, else fail
-    long readLabel();              ///< ascii integer
-    double readScalar();           ///< ascii number (also inf, nan)
+    void skipWs(); ///< whitespace and // /* */ comments
+    int peek(); ///< next char after skipWs(), or -1 at end
+    void expect(char c); ///< skipWs() then that char, else fail
+    long readLabel(); ///< ascii integer
+    double readScalar(); ///< ascii number (also inf, nan)
     void readRaw(void* dst, std::size_t n); ///< n raw bytes, no skipping
-    double rawScalar();            ///< one scalar of the header's size
-    long rawLabel();               ///< one label of the header's size
-    void expectEnd();              ///< only whitespace/comments left
+    double rawScalar(); ///< one scalar of the header's size
+    long rawLabel(); ///< one label of the header's size
+    void expectEnd(); ///< only whitespace/comments left
 
     std::vector<long> readLabelList();
     std::vector<double> readScalarList();

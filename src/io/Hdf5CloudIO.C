@@ -43,22 +43,19 @@ Handle openFile(const fs::path& f, bool write) {
 }
 
 /// Unlink time groups for which drop(time) is true.
-template <class Pred>
-void dropGroups(hid_t file, Pred drop) {
+template <class Pred> void dropGroups(hid_t file, Pred drop) {
     for (const h5::TimeGroup& t : h5::timeGroups(file))
         if (drop(t.time) && H5Ldelete(file, t.group.c_str(), H5P_DEFAULT) < 0)
             throw RunError("HDF5: cannot delete group '" + t.group + "'");
 }
 
-void writeDataset(hid_t g, const std::string& name, hid_t fileType, hid_t memType, hsize_t rows,
-                  hsize_t cols, const void* data) {
+void writeDataset(hid_t g, const std::string& name, hid_t fileType, hid_t memType, hsize_t rows, hsize_t cols,
+                  const void* data) {
     const hsize_t dims[2] = {rows, cols};
     Handle sp(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
-    Handle ds(H5Dcreate2(g, name.c_str(), fileType, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-              H5Dclose);
+    Handle ds(H5Dcreate2(g, name.c_str(), fileType, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
     static const double dummy = 0;
-    if (!ds.valid() ||
-        H5Dwrite(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows ? data : &dummy) < 0)
+    if (!ds.valid() || H5Dwrite(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows ? data : &dummy) < 0)
         throw RunError("HDF5: cannot write dataset '" + name + "'");
 }
 
@@ -70,12 +67,11 @@ void writeCloud(hid_t timeGroup, const CloudData& c) {
     const hsize_t n = c.size();
     std::set<std::string> seen{"positions"};
     auto check = [&](const std::string& name, std::size_t len) {
-        if (name.empty() || name.find('/') != std::string::npos || name[0] == '.' ||
-            !seen.insert(name).second)
+        if (name.empty() || name.find('/') != std::string::npos || name[0] == '.' || !seen.insert(name).second)
             throw RunError("cloud '" + c.name + "': invalid or duplicate field name '" + name + "'");
         if (len != n)
-            throw RunError("cloud '" + c.name + "': field '" + name + "' has " + std::to_string(len) +
-                           " values for " + std::to_string(n) + " particles");
+            throw RunError("cloud '" + c.name + "': field '" + name + "' has " + std::to_string(len) + " values for " +
+                           std::to_string(n) + " particles");
     };
     writeDataset(g, "positions", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, c.positions.data());
     for (const auto& [name, v] : c.labelFields) {
@@ -125,8 +121,7 @@ void ensureVertexIds(hid_t file, hsize_t n) {
         throw RunError("HDF5: cannot write 'vertexIds'");
 }
 
-template <class T>
-std::vector<T> readDataset(hid_t g, const std::string& name, hid_t memType, hsize_t rows) {
+template <class T> std::vector<T> readDataset(hid_t g, const std::string& name, hid_t memType, hsize_t rows) {
     std::vector<T> v(rows);
     Handle ds(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (rows && (!ds.valid() || H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
@@ -155,17 +150,14 @@ Hdf5CloudWriter::Hdf5CloudWriter(const fs::path& h5file, bool append, double res
         Handle f = openFile(file_, true);
         try {
             dropGroups(f, [&](double t) { return t > restartTime + timeTol(restartTime); });
-        } catch (const std::exception& e) {
-            throw RunError(file_.string() + ": " + e.what());
-        }
+        } catch (const std::exception& e) { throw RunError(file_.string() + ": " + e.what()); }
     } else {
         openFile(file_, true); // check it is an HDF5 file
     }
     writeXdmfForHdf5(file_, xmf_);
 }
 
-void Hdf5CloudWriter::write(double time, const std::string& timeName,
-                            const std::vector<const CloudData*>& clouds) {
+void Hdf5CloudWriter::write(double time, const std::string& timeName, const std::vector<const CloudData*>& clouds) {
     {
         h5::QuietErrors quiet;
         Handle f = openFile(file_, true);
@@ -207,9 +199,7 @@ void Hdf5CloudWriter::truncateAfter(double tEnd) {
         Handle f = openFile(file_, true);
         try {
             dropGroups(f, [&](double t) { return t > tEnd + timeTol(tEnd); });
-        } catch (const std::exception& e) {
-            throw RunError(file_.string() + ": " + e.what());
-        }
+        } catch (const std::exception& e) { throw RunError(file_.string() + ": " + e.what()); }
     }
     writeXdmfForHdf5(file_, xmf_);
 }
@@ -220,9 +210,7 @@ std::vector<std::pair<double, std::string>> hdf5ListTimes(const fs::path& h5file
     std::vector<std::pair<double, std::string>> out;
     try {
         for (const h5::TimeGroup& t : h5::timeGroups(f)) out.emplace_back(t.time, t.timeName);
-    } catch (const InputError& e) {
-        throw InputError(h5file.string() + ": " + e.what());
-    }
+    } catch (const InputError& e) { throw InputError(h5file.string() + ": " + e.what()); }
     return out;
 }
 
@@ -237,9 +225,7 @@ std::vector<std::string> hdf5ListClouds(const fs::path& h5file, const std::strin
         for (const std::string& n : h5::linkNames(g))
             if (h5::isGroup(g, n)) out.push_back(n);
         return out;
-    } catch (const InputError& e) {
-        throw InputError(h5file.string() + ": " + e.what());
-    }
+    } catch (const InputError& e) { throw InputError(h5file.string() + ": " + e.what()); }
 }
 
 CloudData hdf5ReadCloud(const fs::path& h5file, const std::string& timeName, const std::string& cloud) {
@@ -258,31 +244,26 @@ CloudData hdf5ReadCloud(const fs::path& h5file, const std::string& timeName, con
         for (const h5::DatasetInfo& d : info.fields) {
             if (d.kind == Kind::other) continue;
             if (d.rows != info.size)
-                throw InputError("/" + t.group + "/" + cloud + "/" + d.name + " has " +
-                                 std::to_string(d.rows) + " rows but positions has " +
-                                 std::to_string(info.size));
+                throw InputError("/" + t.group + "/" + cloud + "/" + d.name + " has " + std::to_string(d.rows) +
+                                 " rows but positions has " + std::to_string(info.size));
             switch (d.kind) {
             case Kind::label:
                 c.labelFields.emplace_back(d.name, readDataset<long>(g, d.name, H5T_NATIVE_LONG, d.rows));
                 break;
             case Kind::scalar:
-                c.scalarFields.emplace_back(d.name,
-                                            readDataset<double>(g, d.name, H5T_NATIVE_DOUBLE, d.rows));
+                c.scalarFields.emplace_back(d.name, readDataset<double>(g, d.name, H5T_NATIVE_DOUBLE, d.rows));
                 break;
             case Kind::vector:
                 c.vectorFields.emplace_back(d.name, readDataset<Vec3>(g, d.name, H5T_NATIVE_DOUBLE, d.rows));
                 break;
             case Kind::symmTensor:
-                c.symmTensorFields.emplace_back(
-                    d.name, readDataset<SymmTensor>(g, d.name, H5T_NATIVE_DOUBLE, d.rows));
+                c.symmTensorFields.emplace_back(d.name, readDataset<SymmTensor>(g, d.name, H5T_NATIVE_DOUBLE, d.rows));
                 break;
             case Kind::other: break;
             }
         }
         return c;
-    } catch (const InputError& e) {
-        throw InputError(h5file.string() + ": " + e.what());
-    }
+    } catch (const InputError& e) { throw InputError(h5file.string() + ": " + e.what()); }
 }
 
 } // namespace sgf

@@ -79,8 +79,7 @@ std::vector<std::string> hdf5ListClouds(const std::filesystem::path& h5file, con
 /// label, float N: scalar, N x 3: vector, N x 6: symmTensor), in written
 /// order. Throws InputError naming file and dataset on a missing time/cloud,
 /// a bad shape or a length mismatch.
-CloudData hdf5ReadCloud(const std::filesystem::path& h5file, const std::string& timeName,
-                        const std::string& cloud);
+CloudData hdf5ReadCloud(const std::filesystem::path& h5file, const std::string& timeName, const std::string& cloud);
 
 /// (Re)write the XDMF3 description `xmfFile` of everything in `h5file`
 /// (atomically). Data paths are relative to the .xmf's folder when the .h5

@@ -136,10 +136,14 @@ DatasetInfo datasetInfo(hid_t g, const std::string& name) {
     H5Sget_simple_extent_dims(sp, dims, nullptr);
     d.rows = dims[0];
     const H5T_class_t cls = H5Tget_class(ty);
-    if (cls == H5T_INTEGER && rank == 1) d.kind = Kind::label;
-    else if (cls == H5T_FLOAT && rank == 1) d.kind = Kind::scalar;
-    else if (cls == H5T_FLOAT && dims[1] == 3) d.kind = Kind::vector;
-    else if (cls == H5T_FLOAT && dims[1] == 6) d.kind = Kind::symmTensor;
+    if (cls == H5T_INTEGER && rank == 1)
+        d.kind = Kind::label;
+    else if (cls == H5T_FLOAT && rank == 1)
+        d.kind = Kind::scalar;
+    else if (cls == H5T_FLOAT && dims[1] == 3)
+        d.kind = Kind::vector;
+    else if (cls == H5T_FLOAT && dims[1] == 6)
+        d.kind = Kind::symmTensor;
     return d;
 }
 

@@ -25,7 +25,12 @@ public:
     Handle& operator=(const Handle&) = delete;
     Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
     Handle& operator=(Handle&& o) noexcept {
-        if (this != &o) { reset(); id_ = o.id_; close_ = o.close_; o.id_ = -1; }
+        if (this != &o) {
+            reset();
+            id_ = o.id_;
+            close_ = o.close_;
+            o.id_ = -1;
+        }
         return *this;
     }
     ~Handle() { reset(); }
@@ -45,7 +50,10 @@ private:
 /// Turns HDF5's automatic error printing off for its lifetime.
 class QuietErrors {
 public:
-    QuietErrors() { H5Eget_auto2(H5E_DEFAULT, &func_, &data_); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+    QuietErrors() {
+        H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    }
     ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
     QuietErrors(const QuietErrors&) = delete;
     QuietErrors& operator=(const QuietErrors&) = delete;
@@ -76,7 +84,7 @@ struct CloudInfo {
 
 struct TimeGroup {
     std::string group; ///< "t3"
-    long index = -1;   ///< 3
+    long index = -1; ///< 3
     double time = 0;
     std::string timeName;
 };

@@ -37,8 +37,7 @@ struct GridEntry {
     h5::CloudInfo info;
 };
 
-void dataItem(std::string& x, const std::string& ref, const std::string& path, hsize_t rows,
-              int cols, bool integer) {
+void dataItem(std::string& x, const std::string& ref, const std::string& path, hsize_t rows, int cols, bool integer) {
     x += "          <DataItem Dimensions=\"" + std::to_string(rows);
     if (cols > 1) x += " " + std::to_string(cols);
     x += integer ? "\" NumberType=\"Int\"" : "\" NumberType=\"Float\"";
@@ -55,7 +54,7 @@ fs::path canonicalDir(const fs::path& p) {
 } // namespace
 
 void writeXdmfForHdf5(const fs::path& h5file, const fs::path& xmfFile) {
-    std::vector<std::string> order;                 // clouds, first-seen order
+    std::vector<std::string> order; // clouds, first-seen order
     std::map<std::string, std::vector<GridEntry>> grids;
     hsize_t nIds = 0; // length of /vertexIds
     {
@@ -73,20 +72,17 @@ void writeXdmfForHdf5(const fs::path& h5file, const fs::path& xmfFile) {
                     grids[c].push_back({t.time, t.group, h5::cloudInfo(g, c)});
                 }
             }
-        } catch (const std::exception& e) {
-            throw RunError(h5file.string() + ": " + e.what());
-        }
+        } catch (const std::exception& e) { throw RunError(h5file.string() + ": " + e.what()); }
     }
 
     const std::string ref = canonicalDir(h5file) == canonicalDir(xmfFile)
-                                ? h5file.filename().string()
-                                : fs::absolute(h5file).lexically_normal().string();
+        ? h5file.filename().string()
+        : fs::absolute(h5file).lexically_normal().string();
 
     std::string x = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
                     "<Xdmf Version=\"3.0\">\n  <Domain>\n";
     for (const std::string& cloud : order) {
-        x += "    <Grid Name=\"" + xmlEscape(cloud) +
-             "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        x += "    <Grid Name=\"" + xmlEscape(cloud) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
         for (const GridEntry& e : grids[cloud]) {
             const hsize_t n = e.info.size;
             const std::string base = "/" + e.group + "/" + cloud + "/";
@@ -95,14 +91,14 @@ void writeXdmfForHdf5(const fs::path& h5file, const fs::path& xmfFile) {
             x += "      <Grid Name=\"" + xmlEscape(cloud) + "\" GridType=\"Uniform\">\n";
             x += "        <Time Value=\"" + tv + "\"/>\n";
             const std::string ns = std::to_string(n);
-            x += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + ns +
-                 "\" NodesPerElement=\"1\"";
+            x += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + ns + "\" NodesPerElement=\"1\"";
             if (n == 0 || nIds < n) {
                 x += "/>\n"; // points without vertex cells
-            } else {          // one vertex cell per point: ids 0..n-1 from /vertexIds
+            } else { // one vertex cell per point: ids 0..n-1 from /vertexIds
                 x += ">\n          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" + ns +
-                     "\" Type=\"HyperSlab\">\n            <DataItem Dimensions=\"3 1\" "
-                     "Format=\"XML\">0 1 " + ns + "</DataItem>\n  ";
+                    "\" Type=\"HyperSlab\">\n            <DataItem Dimensions=\"3 1\" "
+                    "Format=\"XML\">0 1 " +
+                    ns + "</DataItem>\n  ";
                 dataItem(x, ref, "/vertexIds", nIds, 1, true);
                 x += "          </DataItem>\n        </Topology>\n";
             }
@@ -115,13 +111,19 @@ void writeXdmfForHdf5(const fs::path& h5file, const fs::path& xmfFile) {
                 switch (d.kind) {
                 case h5::Kind::label:
                 case h5::Kind::scalar: type = "Scalar"; break;
-                case h5::Kind::vector: type = "Vector"; cols = 3; break;
-                case h5::Kind::symmTensor: type = "Tensor6"; cols = 6; break;
+                case h5::Kind::vector:
+                    type = "Vector";
+                    cols = 3;
+                    break;
+                case h5::Kind::symmTensor:
+                    type = "Tensor6";
+                    cols = 6;
+                    break;
                 case h5::Kind::other: break;
                 }
                 if (!type || d.rows != n) continue;
                 x += "        <Attribute Name=\"" + xmlEscape(d.name) + "\" AttributeType=\"" + type +
-                     "\" Center=\"Node\">\n";
+                    "\" Center=\"Node\">\n";
                 dataItem(x, ref, base + d.name, n, cols, d.kind == h5::Kind::label);
                 x += "        </Attribute>\n";
             }

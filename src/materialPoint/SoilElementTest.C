@@ -77,7 +77,10 @@ ElementTestResult runSoilElementTest(const Dictionary& dict, std::ostream* log) 
         Specimen sp(*model, s0);
         std::vector<ElementTestPoint> c{sp.point()};
         const double dt = gmax / rate / steps;
-        for (int k = 0; k < steps; ++k) { sp.shear(rate, dt); c.push_back(sp.point()); }
+        for (int k = 0; k < steps; ++k) {
+            sp.shear(rate, dt);
+            c.push_back(sp.point());
+        }
         r.amplitudes.push_back(gmax);
         r.curves.push_back(std::move(c));
         if (log) *log << "monotonic simple shear to gamma " << gmax << ": tau " << r.curves[0].back().tau << " Pa\n";
@@ -88,26 +91,37 @@ ElementTestResult runSoilElementTest(const Dictionary& dict, std::ostream* log) 
     const int cycles = t.getOrDefault<int>("cycles", 2);
     const int perCycle = t.getOrDefault<int>("stepsPerCycle", 400);
     if (amps.empty()) t.error("amplitudes", "expected at least one amplitude");
-    for (double a : amps) if (!(a > 0)) t.error("amplitudes", "amplitudes must be > 0");
+    for (double a : amps)
+        if (!(a > 0)) t.error("amplitudes", "amplitudes must be > 0");
     if (cycles < 1) t.error("cycles", "expected at least one cycle");
     if (perCycle < 4 || perCycle % 4) t.error("stepsPerCycle", "expected a positive multiple of 4");
     // every point of every loop is kept (stressStrain.dat): refuse what would not fit
     const double points = static_cast<double>(amps.size()) * (perCycle / 4 + static_cast<double>(cycles) * perCycle);
     if (points > 1e7)
-        t.error("cycles", "amplitudes x cycles x stepsPerCycle make " + std::to_string(static_cast<long long>(points)) +
-                              " points of the stress-strain curves, more than 1e7 (each is kept and written): "
-                              "fewer cycles or stepsPerCycle");
+        t.error("cycles",
+                "amplitudes x cycles x stepsPerCycle make " + std::to_string(static_cast<long long>(points)) +
+                    " points of the stress-strain curves, more than 1e7 (each is kept and written): "
+                    "fewer cycles or stepsPerCycle");
     const int quarter = perCycle / 4;
     for (double ga : amps) {
         Specimen sp(*model, s0); // a fresh specimen per amplitude
         const double dt = ga / quarter / rate;
         std::vector<ElementTestPoint> c{sp.point()};
-        for (int k = 0; k < quarter; ++k) { sp.shear(rate, dt); c.push_back(sp.point()); }
+        for (int k = 0; k < quarter; ++k) {
+            sp.shear(rate, dt);
+            c.push_back(sp.point());
+        }
         std::size_t lastBegin = 0;
         for (int n = 0; n < cycles; ++n) {
             lastBegin = c.size() - 1;
-            for (int k = 0; k < 2 * quarter; ++k) { sp.shear(-rate, dt); c.push_back(sp.point()); }
-            for (int k = 0; k < 2 * quarter; ++k) { sp.shear(rate, dt); c.push_back(sp.point()); }
+            for (int k = 0; k < 2 * quarter; ++k) {
+                sp.shear(-rate, dt);
+                c.push_back(sp.point());
+            }
+            for (int k = 0; k < 2 * quarter; ++k) {
+                sp.shear(rate, dt);
+                c.push_back(sp.point());
+            }
         }
         r.loops.push_back(lastLoop(c, lastBegin, ga, r.Gmax));
         r.amplitudes.push_back(ga);

@@ -47,9 +47,9 @@ struct ElementTestLoop {
 };
 
 struct ElementTestResult {
-    std::vector<double> amplitudes;                    ///< one curve per amplitude (monotonic: gammaMax)
+    std::vector<double> amplitudes; ///< one curve per amplitude (monotonic: gammaMax)
     std::vector<std::vector<ElementTestPoint>> curves;
-    std::vector<ElementTestLoop> loops;                ///< cyclic only
+    std::vector<ElementTestLoop> loops; ///< cyclic only
     double Gmax = 0;
 };
 

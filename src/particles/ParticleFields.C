@@ -15,16 +15,31 @@ std::vector<SymmTensor>& ParticleFields::addSymmTensor(const std::string& name) 
 }
 
 void ParticleFields::resize(std::size_t n) {
-    x.resize(n); v.resize(n); x0.resize(n); m.resize(n); rho.resize(n); sigma.resize(n);
-    material.resize(n); origId.resize(n);
-    dvdt.resize(n); drhodt.resize(n); strainRate.resize(n); spin.resize(n);
-    imageSource.resize(n, -1); imagePlane.resize(n, -1);
+    x.resize(n);
+    v.resize(n);
+    x0.resize(n);
+    m.resize(n);
+    rho.resize(n);
+    sigma.resize(n);
+    material.resize(n);
+    origId.resize(n);
+    dvdt.resize(n);
+    drhodt.resize(n);
+    strainRate.resize(n);
+    spin.resize(n);
+    imageSource.resize(n, -1);
+    imagePlane.resize(n, -1);
 }
 
 std::size_t ParticleFields::append(const Vec3& pos, double mass, double density, int mat, long id) {
     const std::size_t i = size();
     resize(i + 1);
-    x[i] = pos; x0[i] = pos; m[i] = mass; rho[i] = density; material[i] = mat; origId[i] = id;
+    x[i] = pos;
+    x0[i] = pos;
+    m[i] = mass;
+    rho[i] = density;
+    material[i] = mat;
+    origId[i] = id;
     return i;
 }
 
@@ -34,10 +49,18 @@ void ParticleFields::compact(const std::vector<char>& keep) {
     for (std::size_t i = 0; i < nReal; ++i) {
         if (!keep[i]) continue;
         if (k != i) {
-            x[k] = x[i]; v[k] = v[i]; x0[k] = x0[i]; m[k] = m[i]; rho[k] = rho[i];
-            sigma[k] = sigma[i]; material[k] = material[i]; origId[k] = origId[i];
+            x[k] = x[i];
+            v[k] = v[i];
+            x0[k] = x0[i];
+            m[k] = m[i];
+            rho[k] = rho[i];
+            sigma[k] = sigma[i];
+            material[k] = material[i];
+            origId[k] = origId[i];
             if (i < nSoil) {
-                dvdt[k] = dvdt[i]; drhodt[k] = drhodt[i]; strainRate[k] = strainRate[i];
+                dvdt[k] = dvdt[i];
+                drhodt[k] = drhodt[i];
+                strainRate[k] = strainRate[i];
                 spin[k] = spin[i];
                 for (auto& f : scalarState) f.second[k] = f.second[i];
                 for (auto& f : tensorState) f.second[k] = f.second[i];

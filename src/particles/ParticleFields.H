@@ -19,24 +19,24 @@ namespace sgf {
 
 struct ParticleFields {
     // ---- core state (size() entries each) ----
-    std::vector<Vec3> x;          ///< position [m]
-    std::vector<Vec3> v;          ///< velocity [m/s]
-    std::vector<Vec3> x0;         ///< position at the start (displacement = x - x0)
-    std::vector<double> m;        ///< mass [kg]
-    std::vector<double> rho;      ///< density [kg/m^3]
-    std::vector<SymmTensor> sigma;///< Cauchy stress, tension positive [Pa]
-    std::vector<int> material;    ///< material index (soil), wall index (walls)
-    std::vector<long> origId;     ///< id at creation (follows the particle)
+    std::vector<Vec3> x; ///< position [m]
+    std::vector<Vec3> v; ///< velocity [m/s]
+    std::vector<Vec3> x0; ///< position at the start (displacement = x - x0)
+    std::vector<double> m; ///< mass [kg]
+    std::vector<double> rho; ///< density [kg/m^3]
+    std::vector<SymmTensor> sigma; ///< Cauchy stress, tension positive [Pa]
+    std::vector<int> material; ///< material index (soil), wall index (walls)
+    std::vector<long> origId; ///< id at creation (follows the particle)
 
     // ---- rates (computed each evaluation) ----
     std::vector<Vec3> dvdt;
     std::vector<double> drhodt;
     std::vector<SymmTensor> strainRate; ///< symmetric velocity gradient
-    std::vector<Vec3> spin;             ///< antisymmetric part: (w_yz, w_xz, w_xy)
+    std::vector<Vec3> spin; ///< antisymmetric part: (w_yz, w_xz, w_xy)
 
     // ---- images ----
-    std::vector<int> imageSource;  ///< for images: index of the particle mirrored
-    std::vector<int> imagePlane;   ///< for images: symmetry plane index
+    std::vector<int> imageSource; ///< for images: index of the particle mirrored
+    std::vector<int> imagePlane; ///< for images: symmetry plane index
 
     std::size_t nSoil = 0, nWall = 0;
 

@@ -25,7 +25,10 @@ namespace {
 std::string joinNames(const std::vector<std::pair<double, std::string>>& t, std::size_t max = 40) {
     std::string s;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        if (i == max && t.size() > max + 1) { s += " ... " + t.back().second; break; }
+        if (i == max && t.size() > max + 1) {
+            s += " ... " + t.back().second;
+            break;
+        }
         s += (i ? " " : "") + t[i].second;
     }
     return s;
@@ -58,22 +61,22 @@ struct PointStencil {
     std::vector<std::size_t> j;
     std::vector<double> w; ///< V_j W(r_j)
     double sumW = 0;
-    long nearest = -1;     ///< inside the support
-    long nearestAll = -1;  ///< of all particles, and its squared distance
+    long nearest = -1; ///< inside the support
+    long nearestAll = -1; ///< of all particles, and its squared distance
     double nearestAll2 = std::numeric_limits<double>::infinity();
 };
 
 struct ProbeState {
     std::unique_ptr<Kernel> kernel; ///< point probes
-    long id = -1;                   ///< particle probes: origId followed
-    bool follow = false;            ///< particle probes: there is a particle to follow
+    long id = -1; ///< particle probes: origId followed
+    bool follow = false; ///< particle probes: there is a particle to follow
     bool warnedVanished = false;
     // point probes: the closest a particle came over the selected times
     double closest2 = std::numeric_limits<double>::infinity();
     Vec3 closestX;
     long closestId = -1;
     std::string closestTime;
-    bool sawParticle = false;       ///< some particle was inside the support at some time
+    bool sawParticle = false; ///< some particle was inside the support at some time
 };
 
 class Runner {
@@ -84,7 +87,9 @@ public:
     ProbeHistoriesResult run();
 
 private:
-    void log(const std::string& m) const { if (opt_.log) *opt_.log << m << std::flush; }
+    void log(const std::string& m) const {
+        if (opt_.log) *opt_.log << m << std::flush;
+    }
     void warn(const std::string& m) {
         r_.warnings.push_back(m);
         log("Warning: " + m + "\n");
@@ -133,9 +138,9 @@ void Runner::setUp(const Frame& f) {
             std::vector<std::string> cand;
             for (const auto& n : availableFields(f.cloud)) cand.push_back(n.substr(0, n.find(' ')));
             const std::string close = closestMatch(name, cand);
-            dict_.error("fields", "unknown field '" + name + "'" +
-                                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                                      ". Fields of cloud " + s_.cloud + " at time " + f.name + ":" + list);
+            dict_.error("fields",
+                        "unknown field '" + name + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                            ". Fields of cloud " + s_.cloud + " at time " + f.name + ":" + list);
         }
         specs_.push_back(spec);
         ProbeFieldHistory h;
@@ -174,7 +179,8 @@ void Runner::setUp(const Frame& f) {
                 st.id = ps.origId;
                 st.follow = true;
                 const long i = f.indexOf(st.id);
-                if (i >= 0) loc = f.cloud.positions[i];
+                if (i >= 0)
+                    loc = f.cloud.positions[i];
                 else {
                     const double nan = std::numeric_limits<double>::quiet_NaN();
                     loc = {nan, nan, nan};
@@ -190,17 +196,21 @@ void Runner::setUp(const Frame& f) {
                 double bd = std::numeric_limits<double>::infinity();
                 for (std::size_t i = 0; i < f.cloud.size(); ++i) {
                     const double d2 = probeDist2(f.cloud.positions[i], ps.location, dim_);
-                    if (d2 < bd) { bd = d2; best = i; }
+                    if (d2 < bd) {
+                        bd = d2;
+                        best = i;
+                    }
                 }
                 std::string why;
                 const double limit = maxDistance(p, why);
                 if (limit > 0 && std::sqrt(bd) > limit)
-                    failAtProbe(p, "particle probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
-                                       numText(std::sqrt(bd)) + " m from the nearest particle of cloud " + s_.cloud +
-                                       " at time " + f.name + " (origId " + std::to_string(f.idOf(best)) + " at " +
-                                       vecText(f.cloud.positions[best]) + "), farther than " + why +
-                                       ": it would follow a particle that is not there. Check the location "
-                                       "(metres), or give a larger maxDistance");
+                    failAtProbe(p,
+                                "particle probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
+                                    numText(std::sqrt(bd)) + " m from the nearest particle of cloud " + s_.cloud +
+                                    " at time " + f.name + " (origId " + std::to_string(f.idOf(best)) + " at " +
+                                    vecText(f.cloud.positions[best]) + "), farther than " + why +
+                                    ": it would follow a particle that is not there. Check the location "
+                                    "(metres), or give a larger maxDistance");
                 st.id = f.idOf(best);
                 st.follow = true;
                 note << "particle origId " << st.id << " at " << vecText(f.cloud.positions[best]);
@@ -223,7 +233,10 @@ PointStencil Runner::stencil(const Frame& f, std::size_t p) const {
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < f.cloud.size(); ++j) {
         const double r2 = probeDist2(f.cloud.positions[j], x, dim_);
-        if (r2 < st.nearestAll2) { st.nearestAll2 = r2; st.nearestAll = static_cast<long>(j); }
+        if (r2 < st.nearestAll2) {
+            st.nearestAll2 = r2;
+            st.nearestAll = static_cast<long>(j);
+        }
         if (r2 >= rc2) continue;
         double V = 1;
         if (mass && rho && (*rho)[j] > 0 && (*mass)[j] > 0) V = (*mass)[j] / (*rho)[j];
@@ -232,7 +245,10 @@ PointStencil Runner::stencil(const Frame& f, std::size_t p) const {
         st.j.push_back(j);
         st.w.push_back(w);
         st.sumW += w;
-        if (r2 < nearest) { nearest = r2; st.nearest = static_cast<long>(j); }
+        if (r2 < nearest) {
+            nearest = r2;
+            st.nearest = static_cast<long>(j);
+        }
     }
     return st;
 }
@@ -276,8 +292,10 @@ void Runner::measureDomain(const Frame& first) {
     add(first.cloud.positions);
     const fs::path dir = caseDir_ / first.name;
     try { // the walls bound where the soil can go (a point probe beyond the soil may be reached later)
-        if (fs::exists(dir / "lagrangian" / "walls" / "positions")) add(readFoamCloud(dir, "walls").positions);
-        else if (!h5_.empty()) add(hdf5ReadCloud(h5_, first.name, "walls").positions);
+        if (fs::exists(dir / "lagrangian" / "walls" / "positions"))
+            add(readFoamCloud(dir, "walls").positions);
+        else if (!h5_.empty())
+            add(hdf5ReadCloud(h5_, first.name, "walls").positions);
     } catch (const std::exception&) { // no walls: the soil's box
     }
 }
@@ -299,19 +317,21 @@ void Runner::checkPointProbes() {
         std::string why;
         const double limit = maxDistance(p, why), closest = std::sqrt(st.closest2);
         const std::string nearest = numText(closest) + " m (origId " + std::to_string(st.closestId) + " at " +
-                                    vecText(st.closestX) + ", time " + st.closestTime + ")";
+            vecText(st.closestX) + ", time " + st.closestTime + ")";
         // beyond the domain (the soil and the walls at the first time): no particle can get there
         if (st.closestId >= 0 && limit > 0 && closest > limit && distanceToDomain(ps.location) > limit)
-            failAtProbe(p, "point probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
-                               numText(distanceToDomain(ps.location)) + " m outside the domain (the box of the soil and "
-                               "walls at the first time), farther than " + why +
-                               ", and farther from every particle of cloud " + s_.cloud +
-                               " at every selected time: the nearest came " + nearest +
-                               "; it would read nan throughout. Check the location (metres), or give a "
-                               "larger maxDistance");
+            failAtProbe(p,
+                        "point probe '" + ps.name + "' at " + vecText(ps.location) + " is " +
+                            numText(distanceToDomain(ps.location)) +
+                            " m outside the domain (the box of the soil and "
+                            "walls at the first time), farther than " +
+                            why + ", and farther from every particle of cloud " + s_.cloud +
+                            " at every selected time: the nearest came " + nearest +
+                            "; it would read nan throughout. Check the location (metres), or give a "
+                            "larger maxDistance");
         if (!st.sawParticle)
-            warn("point probe '" + ps.name + "': no particle came inside its support (" +
-                 numText(st.kernel->cutoff()) + " m) at any selected time: it reads nan throughout" +
+            warn("point probe '" + ps.name + "': no particle came inside its support (" + numText(st.kernel->cutoff()) +
+                 " m) at any selected time: it reads nan throughout" +
                  (st.closestId >= 0 ? " (the nearest came " + nearest + ")" : std::string()));
     }
 }
@@ -332,8 +352,8 @@ ProbeHistoriesResult Runner::run() {
     {
         std::vector<std::pair<double, std::string>> st;
         for (auto i : sel) st.push_back(all_[i]);
-        log("Times: " + joinNames(st) + " (" + std::to_string(sel.size()) + " of " +
-            std::to_string(all_.size()) + " written)\n");
+        log("Times: " + joinNames(st) + " (" + std::to_string(sel.size()) + " of " + std::to_string(all_.size()) +
+            " written)\n");
     }
     r_.probes = s_.probes;
 
@@ -375,8 +395,7 @@ ProbeHistoriesResult Runner::run() {
             if (particle[p] < 0 && !ps.warnedVanished) {
                 ps.warnedVanished = true;
                 warn("probe '" + s_.probes[p].name + "': particle origId " + std::to_string(ps.id) +
-                     " is not in cloud " + s_.cloud + " at time " + cur.name +
-                     ": writing nan where it is missing");
+                     " is not in cloud " + s_.cloud + " at time " + cur.name + ": writing nan where it is missing");
             }
         }
 
@@ -395,7 +414,10 @@ ProbeHistoriesResult Runner::run() {
                 }
                 const PointStencil& st = stencils[p];
                 if (!(st.sumW > 0)) continue;
-                if (specs_[fi].integer) { row[p] = bf.at(static_cast<std::size_t>(st.nearest)); continue; }
+                if (specs_[fi].integer) {
+                    row[p] = bf.at(static_cast<std::size_t>(st.nearest));
+                    continue;
+                }
                 ProbeValue acc{};
                 for (std::size_t n = 0; n < st.j.size(); ++n) {
                     const ProbeValue v = bf.at(st.j[n]);
@@ -405,8 +427,7 @@ ProbeHistoriesResult Runner::run() {
             }
             r_.fields[fi].values.push_back(std::move(row));
         }
-        for (auto it = cache_.begin(); it != cache_.end();)
-            it = it->first < idx ? cache_.erase(it) : std::next(it);
+        for (auto it = cache_.begin(); it != cache_.end();) it = it->first < idx ? cache_.erase(it) : std::next(it);
     }
 
     checkPointProbes();

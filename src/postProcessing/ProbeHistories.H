@@ -89,11 +89,11 @@ struct ProbeSpec {
     std::string name;
     Type type = Type::point;
     Vec3 location;
-    bool byId = false;          ///< particle probe given by `origId`
+    bool byId = false; ///< particle probe given by `origId`
     long origId = -1;
     double smoothingLengthRatio = 1.2;
-    double maxDistance = 0;     ///< [m] farthest from the nearest particle; 0: the default
-    std::string key;            ///< keyword of the probe in `probes` (for messages)
+    double maxDistance = 0; ///< [m] farthest from the nearest particle; 0: the default
+    std::string key; ///< keyword of the probe in `probes` (for messages)
 };
 
 struct ProbeHistoriesSettings {
@@ -102,7 +102,7 @@ struct ProbeHistoriesSettings {
     std::vector<ProbeSpec> probes;
     std::string kernel = "cubicSpline";
     double particleSpacing = 0; ///< 0: from uniform/lagrangian/<cloud>/cloudProperties
-    int writePrecision = 0;     ///< 0: controlDict's writePrecision, or 6
+    int writePrecision = 0; ///< 0: controlDict's writePrecision, or 6
 };
 
 /// Read and check a probeHistoriesDict (InputErrors name file:line:keyword).
@@ -113,28 +113,28 @@ using ProbeValue = std::array<double, 6>;
 
 struct ProbeFieldHistory {
     std::string field;
-    int nComponents = 1;                        ///< 1, 3 or 6
-    bool integer = false;                       ///< label field (written without decimals)
+    int nComponents = 1; ///< 1, 3 or 6
+    bool integer = false; ///< label field (written without decimals)
     std::vector<std::vector<ProbeValue>> values; ///< [time][probe]
 };
 
 struct ProbeHistoriesResult {
-    std::vector<std::string> timeNames;  ///< selected times
+    std::vector<std::string> timeNames; ///< selected times
     std::vector<double> times;
     std::vector<ProbeSpec> probes;
-    std::vector<Vec3> headerLocations;   ///< location written in `# Probe i (x y z)`
+    std::vector<Vec3> headerLocations; ///< location written in `# Probe i (x y z)`
     std::vector<std::string> probeNotes; ///< text after the location (`# crest: particle ...`)
-    std::vector<long> followedIds;       ///< particle probes: origId followed (-1 for points)
+    std::vector<long> followedIds; ///< particle probes: origId followed (-1 for points)
     std::vector<ProbeFieldHistory> fields;
     std::vector<std::string> warnings;
-    std::filesystem::path outputDir;     ///< set when written
+    std::filesystem::path outputDir; ///< set when written
     std::vector<std::filesystem::path> files;
 };
 
 struct ProbeHistoriesOptions {
-    std::string timeRange;     ///< -time RANGE ("" = all)
-    bool latestTime = false;   ///< -latestTime (the last of the selected times)
-    bool write = true;         ///< write postProcessing/probeHistories/<t0>/<field>
+    std::string timeRange; ///< -time RANGE ("" = all)
+    bool latestTime = false; ///< -latestTime (the last of the selected times)
+    bool write = true; ///< write postProcessing/probeHistories/<t0>/<field>
     std::ostream* log = nullptr; ///< progress and warnings (nullptr: quiet)
 };
 
@@ -144,12 +144,11 @@ ProbeHistoriesResult runProbeHistories(const std::filesystem::path& caseDir, con
                                        const ProbeHistoriesOptions& opt);
 
 /// Same, reading <case>/system/probeHistoriesDict.
-ProbeHistoriesResult runProbeHistories(const std::filesystem::path& caseDir,
-                                       const ProbeHistoriesOptions& opt);
+ProbeHistoriesResult runProbeHistories(const std::filesystem::path& caseDir, const ProbeHistoriesOptions& opt);
 
 /// Write one file per field below `dir` (created); returns the files.
-std::vector<std::filesystem::path> writeProbeHistories(const std::filesystem::path& dir,
-                                                       const ProbeHistoriesResult& r, int precision);
+std::vector<std::filesystem::path> writeProbeHistories(const std::filesystem::path& dir, const ProbeHistoriesResult& r,
+                                                       int precision);
 
 /// Text of one field's file (what writeProbeHistories writes).
 std::string probeHistoryText(const ProbeHistoriesResult& r, const ProbeFieldHistory& f, int precision);

@@ -24,7 +24,7 @@ struct Frame {
     std::string name;
     CloudData cloud;
     double spacing = 0; ///< from cloudProperties; 0 when the time has none
-    int dim = 0;        ///< 2 or 3; 0 when unknown
+    int dim = 0; ///< 2 or 3; 0 when unknown
     const std::vector<long>* ids = nullptr; ///< origId field, or nullptr (index = id)
     std::unordered_map<long, std::size_t> idIndex;
 
@@ -37,17 +37,17 @@ struct Frame {
 /// Read time `name` of `cloud` (held by pointer: `ids` points into `cloud`): foam files if the time folder has them, else
 /// the HDF5 file `h5` (may be empty). Geometry from the folder's cloudProperties.
 std::unique_ptr<Frame> loadFrame(const std::filesystem::path& caseDir, const std::filesystem::path& h5,
-                const std::string& cloud, double time, const std::string& name);
+                                 const std::string& cloud, double time, const std::string& name);
 
 enum class Source { label, scalar, vector, symmTensor, positions, p, q, acceleration };
 
 /// A probed field, resolved by name.
 struct FieldSpec {
-    std::string name;   ///< as asked for, e.g. sigma_xy
+    std::string name; ///< as asked for, e.g. sigma_xy
     Source source = Source::scalar;
-    std::string base;   ///< the written field it is read from (U for acceleration, sigma for p, q)
+    std::string base; ///< the written field it is read from (U for acceleration, sigma for p, q)
     int component = -1; ///< -1 all; 0..5 a component; 6 magnitude
-    int nOut = 1;       ///< components of the result
+    int nOut = 1; ///< components of the result
     bool integer = false;
 };
 

@@ -31,15 +31,24 @@ struct BaseInfo {
 
 bool resolveBase(const std::string& name, const CloudData& c, BaseInfo& b) {
     using probeDetail::Source;
-    if (name == "positions") b = {Source::positions, name, 3, false};
-    else if (c.findLabel(name)) b = {Source::label, name, 1, true};
-    else if (c.findScalar(name)) b = {Source::scalar, name, 1, false};
-    else if (c.findVector(name)) b = {Source::vector, name, 3, false};
-    else if (c.findSymmTensor(name)) b = {Source::symmTensor, name, 6, false};
-    else if (name == "acceleration" && c.findVector("U")) b = {Source::acceleration, "U", 3, false};
-    else if (name == "p" && c.findSymmTensor("sigma")) b = {Source::p, "sigma", 1, false};
-    else if (name == "q" && c.findSymmTensor("sigma")) b = {Source::q, "sigma", 1, false};
-    else return false;
+    if (name == "positions")
+        b = {Source::positions, name, 3, false};
+    else if (c.findLabel(name))
+        b = {Source::label, name, 1, true};
+    else if (c.findScalar(name))
+        b = {Source::scalar, name, 1, false};
+    else if (c.findVector(name))
+        b = {Source::vector, name, 3, false};
+    else if (c.findSymmTensor(name))
+        b = {Source::symmTensor, name, 6, false};
+    else if (name == "acceleration" && c.findVector("U"))
+        b = {Source::acceleration, "U", 3, false};
+    else if (name == "p" && c.findSymmTensor("sigma"))
+        b = {Source::p, "sigma", 1, false};
+    else if (name == "q" && c.findSymmTensor("sigma"))
+        b = {Source::q, "sigma", 1, false};
+    else
+        return false;
     return true;
 }
 
@@ -54,12 +63,14 @@ fs::path probeHistoriesHdf5File(const fs::path& caseDir) {
     int n = 0;
     std::error_code ec;
     for (fs::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().extension() == ".h5" && it->is_regular_file(ec)) { only = it->path(); ++n; }
+        if (it->path().extension() == ".h5" && it->is_regular_file(ec)) {
+            only = it->path();
+            ++n;
+        }
     return n == 1 ? only : fs::path();
 }
 
-std::vector<std::pair<double, std::string>> probeHistoriesTimes(const fs::path& caseDir,
-                                                                const std::string& cloud) {
+std::vector<std::pair<double, std::string>> probeHistoriesTimes(const fs::path& caseDir, const std::string& cloud) {
     std::vector<std::pair<double, std::string>> out;
     for (const auto& t : listTimeFolders(caseDir))
         if (hasFoamCloud(caseDir / t.second, cloud)) out.push_back(t);
@@ -84,8 +95,8 @@ long Frame::indexOf(long id) const {
     return it == idIndex.end() ? -1 : static_cast<long>(it->second);
 }
 
-std::unique_ptr<Frame> loadFrame(const fs::path& caseDir, const fs::path& h5, const std::string& cloud,
-                                 double time, const std::string& name) {
+std::unique_ptr<Frame> loadFrame(const fs::path& caseDir, const fs::path& h5, const std::string& cloud, double time,
+                                 const std::string& name) {
     auto f = std::make_unique<Frame>();
     f->time = time;
     f->name = name;
@@ -132,8 +143,10 @@ bool resolveField(const std::string& name, const CloudData& c, FieldSpec& out) {
     int k = -1;
     if (b.n == 3) {
         auto it = std::find(vc.begin(), vc.end(), comp);
-        if (it != vc.end()) k = static_cast<int>(it - vc.begin());
-        else if (comp == "mag") k = 6;
+        if (it != vc.end())
+            k = static_cast<int>(it - vc.begin());
+        else if (comp == "mag")
+            k = 6;
     } else if (b.n == 6) {
         auto it = std::find(tc.begin(), tc.end(), comp);
         if (it != tc.end()) k = static_cast<int>(it - tc.begin());
@@ -171,13 +184,28 @@ BoundField::BoundField(const FieldSpec& s, const Frame* prev, const Frame& cur, 
     : s_(s), prev_(prev), cur_(cur), next_(next) {
     const CloudData& c = cur.cloud;
     switch (s.source) {
-    case Source::label: l_ = c.findLabel(s.base); ok_ = l_ != nullptr; break;
-    case Source::scalar: sc_ = c.findScalar(s.base); ok_ = sc_ != nullptr; break;
-    case Source::vector: v_ = c.findVector(s.base); ok_ = v_ != nullptr; break;
-    case Source::positions: v_ = &c.positions; ok_ = true; break;
+    case Source::label:
+        l_ = c.findLabel(s.base);
+        ok_ = l_ != nullptr;
+        break;
+    case Source::scalar:
+        sc_ = c.findScalar(s.base);
+        ok_ = sc_ != nullptr;
+        break;
+    case Source::vector:
+        v_ = c.findVector(s.base);
+        ok_ = v_ != nullptr;
+        break;
+    case Source::positions:
+        v_ = &c.positions;
+        ok_ = true;
+        break;
     case Source::symmTensor:
     case Source::p:
-    case Source::q: t_ = c.findSymmTensor(s.base); ok_ = t_ != nullptr; break;
+    case Source::q:
+        t_ = c.findSymmTensor(s.base);
+        ok_ = t_ != nullptr;
+        break;
     case Source::acceleration:
         v_ = c.findVector(s.base);
         ok_ = v_ != nullptr;
@@ -206,7 +234,11 @@ Vec3 BoundField::acceleration(std::size_t i) const {
 
 ProbeValue BoundField::full(std::size_t i) const {
     ProbeValue r = nanValue();
-    auto putV = [&](const Vec3& v) { r[0] = v.x; r[1] = v.y; r[2] = v.z; };
+    auto putV = [&](const Vec3& v) {
+        r[0] = v.x;
+        r[1] = v.y;
+        r[2] = v.z;
+    };
     switch (s_.source) {
     case Source::label: r[0] = static_cast<double>((*l_)[i]); break;
     case Source::scalar: r[0] = (*sc_)[i]; break;

@@ -15,15 +15,14 @@ double positiveNumber(const Dictionary& d, const std::string& key, double deflt)
 }
 
 ProbeSpec::Type probeType(const Dictionary& d, const std::string& key) {
-    return d.getWord(key, {"particle", "point"}) == "particle" ? ProbeSpec::Type::particle
-                                                                : ProbeSpec::Type::point;
+    return d.getWord(key, {"particle", "point"}) == "particle" ? ProbeSpec::Type::particle : ProbeSpec::Type::point;
 }
 
 } // namespace
 
 ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
-    d.checkKeywords({"fields", "cloud", "probes", "probeLocations", "mode", "smoothingLengthRatio",
-                     "maxDistance", "kernel", "particleSpacing", "writePrecision"});
+    d.checkKeywords({"fields", "cloud", "probes", "probeLocations", "mode", "smoothingLengthRatio", "maxDistance",
+                     "kernel", "particleSpacing", "writePrecision"});
     ProbeHistoriesSettings s;
     s.cloud = d.getOrDefault<std::string>("cloud", "soil");
 
@@ -53,11 +52,13 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
 
     const bool haveProbes = d.found("probes"), haveList = d.found("probeLocations");
     if (haveProbes && haveList)
-        d.error("probeLocations", "give either 'probes { name { type ..; location ..; } }' or "
-                                  "'probeLocations ((x y z) ..); mode ..;', not both");
+        d.error("probeLocations",
+                "give either 'probes { name { type ..; location ..; } }' or "
+                "'probeLocations ((x y z) ..); mode ..;', not both");
     if (!haveProbes && !haveList)
-        d.error("", "no probes: add 'probes { crest { type particle; location (0.1 0.2 0); } }' or "
-                    "'probeLocations ((0.1 0.2 0)); mode point;'");
+        d.error("",
+                "no probes: add 'probes { crest { type particle; location (0.1 0.2 0); } }' or "
+                "'probeLocations ((0.1 0.2 0)); mode point;'");
     if (d.found("mode") && !haveList) d.error("mode", "'mode' goes with 'probeLocations'");
 
     if (haveList) {
@@ -82,8 +83,7 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
     const Dictionary& pd = d.subDict("probes");
     for (const std::string& name : pd.keys()) {
         if (!pd.isDict(name))
-            pd.error(name, "expected a probe sub-dictionary: " + name +
-                               " { type particle|point; location (x y z); }");
+            pd.error(name, "expected a probe sub-dictionary: " + name + " { type particle|point; location (x y z); }");
         const Dictionary& q = pd.subDict(name);
         ProbeSpec p;
         p.name = name;

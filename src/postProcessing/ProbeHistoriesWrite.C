@@ -44,8 +44,8 @@ std::string probeHistoryText(const ProbeHistoriesResult& r, const ProbeFieldHist
     const std::size_t np = r.headerLocations.size();
     for (std::size_t p = 0; p < np; ++p) {
         const Vec3& x = r.headerLocations[p];
-        o << "# Probe " << p << " (" << number(x.x, precision, false) << ' ' << number(x.y, precision, false)
-          << ' ' << number(x.z, precision, false) << ')';
+        o << "# Probe " << p << " (" << number(x.x, precision, false) << ' ' << number(x.y, precision, false) << ' '
+          << number(x.z, precision, false) << ')';
         if (p < r.probeNotes.size() && !r.probeNotes[p].empty()) o << "  # " << r.probeNotes[p];
         o << '\n';
     }

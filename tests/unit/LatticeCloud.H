@@ -14,9 +14,8 @@ struct Lattice {
     CloudData soil;
 };
 
-template <class Velocity>
-Lattice lattice2D(int nx, int ny, double dx, double rho, Velocity u, const Vec3& origin = {},
-                  const std::string& material = "solid") {
+template <class Velocity> Lattice lattice2D(int nx, int ny, double dx, double rho, Velocity u, const Vec3& origin = {},
+                                            const std::string& material = "solid") {
     Lattice b;
     b.geom.dim = 2;
     b.geom.spacing = dx;
@@ -46,9 +45,9 @@ Lattice lattice2D(int nx, int ny, double dx, double rho, Velocity u, const Vec3&
 /// gives one, with `extra` appended.
 inline std::string elasticProps(const std::string& extra = "") {
     return std::string("kernel { type cubicSpline; } smoothingLengthRatio 1.2; integrator { type leapFrog; }\n"
-           "artificialViscosity { type none; }\n"
-           "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n") + extra +
-           (extra.find("gravity") == std::string::npos ? "\ngravity (0 0 0);\n" : "");
+                       "artificialViscosity { type none; }\n"
+                       "materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }\n") +
+        extra + (extra.find("gravity") == std::string::npos ? "\ngravity (0 0 0);\n" : "");
 }
 
 /// The cloud of a lattice with elasticProps(extra); `source` names the text in error messages.

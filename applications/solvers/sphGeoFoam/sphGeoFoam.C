@@ -56,14 +56,22 @@ template <class Family> std::map<std::string, std::string> described() {
 
 bool listFamily(const std::string& family) {
     std::map<std::string, std::string> models;
-    if (family == "kernel") models = described<Kernel>();
-    else if (family == "materials") models = described<ConstitutiveModel>();
-    else if (family == "softening") models = described<SofteningLaw>();
-    else if (family == "boundaries") models = described<BoundaryModel>();
-    else if (family == "integrator") models = described<Integrator>();
-    else if (family == "artificialViscosity") models = described<ArtificialViscosity>();
-    else if (family == "tensileInstability") models = described<TensileInstability>();
-    else if (family == "functions") models = described<FunctionObject>();
+    if (family == "kernel")
+        models = described<Kernel>();
+    else if (family == "materials")
+        models = described<ConstitutiveModel>();
+    else if (family == "softening")
+        models = described<SofteningLaw>();
+    else if (family == "boundaries")
+        models = described<BoundaryModel>();
+    else if (family == "integrator")
+        models = described<Integrator>();
+    else if (family == "artificialViscosity")
+        models = described<ArtificialViscosity>();
+    else if (family == "tensileInstability")
+        models = described<TensileInstability>();
+    else if (family == "functions")
+        models = described<FunctionObject>();
     else {
         std::cerr << "-list: unknown family '" << family << "'. Valid (the keywords that select the models):\n";
         for (const auto& [name, where] : families()) std::cerr << "    " << name << "  (" << where << ")\n";
@@ -71,8 +79,7 @@ bool listFamily(const std::string& family) {
     }
     std::size_t w = 0;
     for (const auto& m : models) w = std::max(w, m.first.size());
-    for (const auto& [name, what] : models)
-        std::cout << name << std::string(w + 2 - name.size(), ' ') << what << '\n';
+    for (const auto& [name, what] : models) std::cout << name << std::string(w + 2 - name.size(), ' ') << what << '\n';
     return true;
 }
 
@@ -96,8 +103,7 @@ int run(int argc, char** argv) {
     for (const fs::path& dir : {caseDir, caseDir / "constant", caseDir / "system"})
         for (const auto& name : removeStaleTemporaries(dir))
             std::cout << "Removed " << (dir / name).string() << ": left by a run that was killed\n";
-    std::cout << "Create time: starting from " << runTime.startTimeName() << ", endTime "
-              << runTime.endTime() << "\n";
+    std::cout << "Create time: starting from " << runTime.startTimeName() << ", endTime " << runTime.endTime() << "\n";
     const Dictionary props = Dictionary::fromFile(caseDir / "constant" / "cloudProperties");
     CaseClouds clouds = readCaseClouds(caseDir, runTime.startTimeName());
     // errors about the particle data itself (not a dictionary line) name the folder they came from
@@ -107,8 +113,8 @@ int run(int argc, char** argv) {
                                               clouds.hasWalls ? &clouds.walls : nullptr);
         } catch (const InputError& e) {
             const std::string m = e.what();
-            const bool aboutParticles = m.rfind("cloud field", 0) == 0 || m.rfind("particle ", 0) == 0 ||
-                                        m.rfind("wall particle", 0) == 0;
+            const bool aboutParticles =
+                m.rfind("cloud field", 0) == 0 || m.rfind("particle ", 0) == 0 || m.rfind("wall particle", 0) == 0;
             if (!aboutParticles) throw; // dictionary errors already name file and line
             throw InputError((caseDir / runTime.startTimeName() / "lagrangian").string() + ": " + m +
                              " (written by setParticles; rerun it, or check the folder)");
@@ -124,8 +130,8 @@ int run(int argc, char** argv) {
     if (!restart.found) // the particles as setParticles made them
         for (const auto& line : cloud.densityNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     const auto& f = cloud.fields();
-    std::cout << "Cloud soil: " << f.nSoil << " particles, " << f.nWall << " wall particles, "
-              << cloud.dim() << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h() << " m\n"
+    std::cout << "Cloud soil: " << f.nSoil << " particles, " << f.nWall << " wall particles, " << cloud.dim()
+              << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h() << " m\n"
               << "Interaction loop: " << cloud.loopVariant() << "\n";
 
     FunctionObjectContext ctx{caseDir, runTime.startTimeName(), &cloud};
@@ -159,17 +165,17 @@ int run(int argc, char** argv) {
         // stopAt writeNow makes it a write time
         try {
             if (runTime.readIfModified())
-                std::cout << "Re-read " << runTime.controlDictPath().string() << ": endTime "
-                          << runTime.endTime() << std::endl;
+                std::cout << "Re-read " << runTime.controlDictPath().string() << ": endTime " << runTime.endTime()
+                          << std::endl;
         } catch (const InputError& e) {
-            std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  "
-                      << e.what() << std::endl;
+            std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  " << e.what()
+                      << std::endl;
         }
         if (!removed.empty()) stable = guards.stableDeltaT(limiter);
         const double dt = runTime.chooseDeltaT(stable);
         if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
-            std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " ("
-                      << limiter << " limit); consider adjustTimeStep yes\n";
+            std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " (" << limiter
+                      << " limit); consider adjustTimeStep yes\n";
         cloud.setWallTime(runTime.value() + 0.5 * dt); // prescribed wall motion at the step's middle
         cloud.evolve(dt);
         runTime.increment();
@@ -185,8 +191,7 @@ int run(int argc, char** argv) {
             if (!note.empty()) std::cout << note << std::endl;
             const auto dir = writer.write(runTime, name);
             std::cout << "    Writing " << dir.filename().string() << std::endl;
-            for (const auto& old : runTime.recordWrite(dir.filename().string()))
-                fs::remove_all(caseDir / old);
+            for (const auto& old : runTime.recordWrite(dir.filename().string())) fs::remove_all(caseDir / old);
         }
         const double clock = runTime.elapsedClock();
         if (clock - lastReport >= 5.0 || !runTime.running()) {
@@ -205,8 +210,8 @@ int run(int argc, char** argv) {
     const double clock = runTime.elapsedClock();
     const auto& pt = cloud.times();
     const double total = std::max(clock, 1e-9);
-    std::printf("\nSteps %ld, particles %zu, wall clock %.2f s, %.3g M particle-steps/s (%.3g M per thread)\n",
-                steps, f.nSoil, clock, f.nSoil * double(steps) / total * 1e-6,
+    std::printf("\nSteps %ld, particles %zu, wall clock %.2f s, %.3g M particle-steps/s (%.3g M per thread)\n", steps,
+                f.nSoil, clock, f.nSoil * double(steps) / total * 1e-6,
                 f.nSoil * double(steps) / total * 1e-6 / omp_get_max_threads());
     std::printf("Time per phase: neighbour search %.2f s (%ld builds), interactions %.2f s, "
                 "constitutive %.2f s, integration %.2f s, other (output, function objects) %.2f s\n",
@@ -219,14 +224,22 @@ int run(int argc, char** argv) {
         // a thread that works longer than the others is waited for: imbalance, or a slower core
         double mx = 0, sum = 0;
         std::printf("Pair loop busy per thread:");
-        for (double b : pt.interactionThreads) { std::printf(" %.2f", b); mx = std::max(mx, b); sum += b; }
+        for (double b : pt.interactionThreads) {
+            std::printf(" %.2f", b);
+            mx = std::max(mx, b);
+            sum += b;
+        }
         std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.interactionThreads.size() / mx : 100.0);
     }
     if (!pt.constitutiveThreads.empty()) {
         // (every constitutive update of the run; its ranges follow its own measured times)
         double mx = 0, sum = 0;
         std::printf("Constitutive update busy per thread:");
-        for (double b : pt.constitutiveThreads) { std::printf(" %.2f", b); mx = std::max(mx, b); sum += b; }
+        for (double b : pt.constitutiveThreads) {
+            std::printf(" %.2f", b);
+            mx = std::max(mx, b);
+            sum += b;
+        }
         std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.constitutiveThreads.size() / mx : 100.0);
     }
     std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), clock);

@@ -13,7 +13,9 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 std::string vec(const sgf::Vec3& v) { return "(" + fmt("%g", v.x) + " " + fmt("%g", v.y) + " " + fmt("%g", v.z) + ")"; }
-std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' '); }
+std::string pad(const std::string& s, std::size_t w) {
+    return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' ');
+}
 
 } // namespace
 
@@ -21,7 +23,8 @@ void printSetupSummary(std::ostream& os, const sgf::ParticleSetup& s) {
     const auto& p = s.soil;
     os << "\nParticles: " << s.dim << "-D, spacing " << fmt("%g", s.dx) << " m, " << s.nCandidates << " "
        << (s.fromMesh ? "mesh cells" : "lattice points") << ", " << p.size() << " soil particles";
-    if (static_cast<long>(p.size()) < s.nCandidates) os << " (" << s.nCandidates - static_cast<long>(p.size()) << " deleted by regions)";
+    if (static_cast<long>(p.size()) < s.nCandidates)
+        os << " (" << s.nCandidates - static_cast<long>(p.size()) << " deleted by regions)";
     os << "\n\n    " << pad("zone", 16) << pad("material", 16) << pad("particles", 12) << "mass [kg]\n";
     std::map<std::pair<int, int>, std::pair<long, double>> zm;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -31,8 +34,8 @@ void printSetupSummary(std::ostream& os, const sgf::ParticleSetup& s) {
     }
     for (const auto& e : zm) {
         const std::string z = e.first.first < 0 ? "(no zone)" : s.zoneNames[e.first.first];
-        os << "    " << pad(z, 16) << pad(s.materialNames[e.first.second], 16) << pad(std::to_string(e.second.first), 12)
-           << fmt("%.6g", e.second.second) << "\n";
+        os << "    " << pad(z, 16) << pad(s.materialNames[e.first.second], 16)
+           << pad(std::to_string(e.second.first), 12) << fmt("%.6g", e.second.second) << "\n";
     }
     os << "\nMaterials (index order):\n";
     double soilMass = 0;
@@ -40,10 +43,14 @@ void printSetupSummary(std::ostream& os, const sgf::ParticleSetup& s) {
         long n = 0;
         double mass = 0;
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.material[i] == static_cast<int>(m)) { ++n; mass += p.mass[i]; }
+            if (p.material[i] == static_cast<int>(m)) {
+                ++n;
+                mass += p.mass[i];
+            }
         soilMass += mass;
-        os << "    " << m << "  " << pad(s.materialNames[m], 16) << "density " << pad(fmt("%g", s.materialDensity[m]), 10)
-           << pad(std::to_string(n), 10) << "particles  mass " << fmt("%.6g", mass) << " kg\n";
+        os << "    " << m << "  " << pad(s.materialNames[m], 16) << "density "
+           << pad(fmt("%g", s.materialDensity[m]), 10) << pad(std::to_string(n), 10) << "particles  mass "
+           << fmt("%.6g", mass) << " kg\n";
     }
     double wallMass = 0;
     if (!s.wallNames.empty()) {
@@ -52,7 +59,10 @@ void printSetupSummary(std::ostream& os, const sgf::ParticleSetup& s) {
             long n = 0;
             double mass = 0;
             for (std::size_t i = 0; i < s.walls.size(); ++i)
-                if (s.walls.wallId[i] == static_cast<int>(w)) { ++n; mass += s.walls.mass[i]; }
+                if (s.walls.wallId[i] == static_cast<int>(w)) {
+                    ++n;
+                    mass += s.walls.mass[i];
+                }
             wallMass += mass;
             os << "    " << w << "  " << pad(s.wallNames[w], 16) << pad(std::to_string(n), 10) << "wall particles, "
                << s.wallLayers[w] << " layers, mass " << fmt("%.6g", mass) << " kg\n";
@@ -62,7 +72,10 @@ void printSetupSummary(std::ostream& os, const sgf::ParticleSetup& s) {
     }
     sgf::Vec3 lo = p.x.front(), hi = p.x.front();
     auto grow = [&](const sgf::Vec3& x) {
-        for (int e = 0; e < 3; ++e) { lo[e] = std::min(lo[e], x[e]); hi[e] = std::max(hi[e], x[e]); }
+        for (int e = 0; e < 3; ++e) {
+            lo[e] = std::min(lo[e], x[e]);
+            hi[e] = std::max(hi[e], x[e]);
+        }
     };
     for (const auto& x : p.x) grow(x);
     os << "\nBounding box of the soil particles: " << vec(lo) << " " << vec(hi) << "\n";

@@ -86,8 +86,7 @@ namespace fs = std::filesystem;
 namespace {
 
 int run(int argc, char** argv) {
-    ArgList args("setParticles",
-                 "Make the soil and wall particles of a sphGeoFoam case from system/setParticlesDict.",
+    ArgList args("setParticles", "Make the soil and wall particles of a sphGeoFoam case from system/setParticlesDict.",
                  {{"dict", "file", "read this dictionary instead of system/setParticlesDict"},
                   {"mesh", "", "one particle per cell of constant/polyMesh (blockMesh), cellZones -> materials"},
                   {"overwrite", "", "replace the start folder even when later time folders exist"},

@@ -43,7 +43,8 @@ int run(int argc, char** argv) {
     std::cout << "Reading " << dictFile.string() << "\n";
     const ElementTestResult r = runSoilElementTest(Dictionary::fromFile(dictFile), &std::cout);
     writeSoilElementTest(caseDir, r);
-    std::cout << "Wrote " << (caseDir / "postProcessing" / "soilElementTest" / "0").string() << "\n\nEnd\n" << std::endl;
+    std::cout << "Wrote " << (caseDir / "postProcessing" / "soilElementTest" / "0").string() << "\n\nEnd\n"
+              << std::endl;
     return 0;
 }
 

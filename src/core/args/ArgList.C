@@ -34,15 +34,20 @@ bool ArgList::parse(int argc, char** argv) {
         if (a.size() < 2 || a[0] != '-') throw InputError(app_ + ": unexpected argument '" + a + "'" + usage());
         while (!a.empty() && a[0] == '-') a.erase(0, 1);
         const Option* opt = nullptr;
-        for (const auto& o : options_) if (o.name == a) opt = &o;
+        for (const auto& o : options_)
+            if (o.name == a) opt = &o;
         if (!opt) throw InputError(app_ + ": unknown option '-" + a + "'" + usage());
-        if (opt->arg.empty()) values_[a] = "";
+        if (opt->arg.empty())
+            values_[a] = "";
         else {
             if (i + 1 >= argc) throw InputError(app_ + ": option -" + a + " needs <" + opt->arg + ">");
             values_[a] = argv[++i];
         }
     }
-    if (found("help")) { std::cout << usage(); return false; }
+    if (found("help")) {
+        std::cout << usage();
+        return false;
+    }
     if (found("case")) case_ = values_["case"];
     if (!std::filesystem::is_directory(case_))
         throw InputError(app_ + ": case directory '" + case_.string() + "' does not exist");
@@ -72,7 +77,8 @@ int guardedMain(int (*body)(int, char**), int argc, char** argv, const std::stri
     try {
         return body(argc, argv);
     } catch (const InputError& e) {
-        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n"
+        std::cerr << "\n--> FOAM FATAL IO ERROR:\n"
+                  << e.what() << "\n"
                   << (inputErrorNote.empty() ? "" : "\n" + inputErrorNote + "\n") << std::endl;
         return 1;
     } catch (const std::exception& e) {
@@ -88,7 +94,10 @@ bool timeSelected(const std::string& range, double t) {
     while (std::getline(ss, item, ',')) {
         const auto c = item.find(':');
         try {
-            if (c == std::string::npos) { if (eq(t, std::stod(item))) return true; continue; }
+            if (c == std::string::npos) {
+                if (eq(t, std::stod(item))) return true;
+                continue;
+            }
             const std::string a = item.substr(0, c), b = item.substr(c + 1);
             const double lo = a.empty() ? -1e300 : std::stod(a), hi = b.empty() ? 1e300 : std::stod(b);
             if ((t >= lo || eq(t, lo)) && (t <= hi || eq(t, hi))) return true;

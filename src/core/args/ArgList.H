@@ -15,8 +15,8 @@ namespace sgf {
 class ArgList {
 public:
     struct Option {
-        std::string name;  ///< without the dash
-        std::string arg;   ///< argument name ("" for a flag)
+        std::string name; ///< without the dash
+        std::string arg; ///< argument name ("" for a flag)
         std::string help;
     };
     ArgList(std::string application, std::string description, std::vector<Option> extra = {});

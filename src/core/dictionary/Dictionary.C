@@ -80,8 +80,8 @@ std::vector<std::string> Dictionary::keys() const {
 namespace {
 [[noreturn]] void undefinedKey(const Dictionary& d, const std::string& key) {
     std::string msg = "keyword '" + key + "' is undefined in " +
-                      (d.scope().empty() ? std::string("the top level") : "dictionary '" + d.scope() + "'") +
-                      " (" + d.pos().str() + ")";
+        (d.scope().empty() ? std::string("the top level") : "dictionary '" + d.scope() + "'") + " (" + d.pos().str() +
+        ")";
     const std::string best = closestMatch(key, d.keys());
     if (!best.empty()) msg += "; did you mean '" + best + "'?";
     for (const auto& e : d.entries()) // "a (1 2)\nkey 3;": key hidden in a's value
@@ -137,8 +137,10 @@ SourcePos Dictionary::elementPos(const std::string& key, std::size_t k) const {
     std::size_t n = 0;
     for (int depth = 0; i < t.size(); ++i) {
         if (depth == 1 && !t[i].isPunct(')') && n++ == k) return t[i].pos; // an element starts
-        if (t[i].isPunct('(')) ++depth;
-        else if (t[i].isPunct(')')) --depth;
+        if (t[i].isPunct('('))
+            ++depth;
+        else if (t[i].isPunct(')'))
+            --depth;
         if (depth == 0) break;
     }
     return e->pos;
@@ -195,11 +197,17 @@ void Dictionary::set(const std::string& key, const std::string& valueText) {
     std::vector<char> open;
     for (const Token& x : t) {
         const bool bad = (x.isPunct(';') && (open.empty() || open.back() != '{')) ||
-                         ((x.isPunct(')') || x.isPunct(']') || x.isPunct('}')) &&
-                          (open.empty() || open.back() != (x.text[0] == ')' ? '(' : x.text[0] == ']' ? '[' : '{')));
+            ((x.isPunct(')') || x.isPunct(']') || x.isPunct('}')) &&
+             (open.empty() ||
+              open.back() !=
+                  (x.text[0] == ')'       ? '('
+                       : x.text[0] == ']' ? '['
+                                          : '{')));
         if (bad) throw InputError("Dictionary::set('" + key + "'): unbalanced brackets or ';' in '" + valueText + "'");
-        if (x.isPunct('(') || x.isPunct('[') || x.isPunct('{')) open.push_back(x.text[0]);
-        else if (x.isPunct(')') || x.isPunct(']') || x.isPunct('}')) open.pop_back();
+        if (x.isPunct('(') || x.isPunct('[') || x.isPunct('{'))
+            open.push_back(x.text[0]);
+        else if (x.isPunct(')') || x.isPunct(']') || x.isPunct('}'))
+            open.pop_back();
     }
     if (!open.empty()) throw InputError("Dictionary::set('" + key + "'): unbalanced brackets in '" + valueText + "'");
     for (auto& e : entries_)
@@ -240,7 +248,8 @@ std::string Dictionary::toString(int indent) const {
             if (indent == 0 && k + 1 < entries_.size()) out += "\n";
         } else {
             out += pad + key;
-            if (!e.tokens.empty()) out += std::string(key.size() < 15 ? 16 - key.size() : 1, ' ') + joinTokens(e.tokens);
+            if (!e.tokens.empty())
+                out += std::string(key.size() < 15 ? 16 - key.size() : 1, ' ') + joinTokens(e.tokens);
             out += ";\n";
         }
     }
@@ -250,15 +259,14 @@ std::string Dictionary::toString(int indent) const {
 std::string foamHeader(const std::string& cls, const std::string& object, const std::string& format,
                        const std::string& location, const std::string& arch) {
     auto word = [](const std::string& s) { return isPlainWord(s) ? s : quoted(s); };
-    std::string r =
-        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
-        "  =========                 |\n"
-        "  \\\\      /  F ield         | sphGeoFoam: SPH for soil mechanics\n"
-        "   \\\\    /   O peration     | Files in OpenFOAM format\n"
-        "    \\\\  /    A nd           |\n"
-        "     \\\\/     M anipulation  |\n"
-        "\\*---------------------------------------------------------------------------*/\n"
-        "FoamFile\n{\n";
+    std::string r = "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+                    "  =========                 |\n"
+                    "  \\\\      /  F ield         | sphGeoFoam: SPH for soil mechanics\n"
+                    "   \\\\    /   O peration     | Files in OpenFOAM format\n"
+                    "    \\\\  /    A nd           |\n"
+                    "     \\\\/     M anipulation  |\n"
+                    "\\*---------------------------------------------------------------------------*/\n"
+                    "FoamFile\n{\n";
     r += "    version     2.0;\n";
     r += "    format      " + word(format) + ";\n";
     if (!arch.empty()) r += "    arch        " + quoted(arch) + ";\n";
@@ -302,8 +310,7 @@ std::vector<std::string> closeMatches(const std::string& w, const std::vector<st
         const std::size_t dist = levenshtein(w, c[k]);
         if (dist <= limit) scored.emplace_back(dist, k);
     }
-    std::stable_sort(scored.begin(), scored.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<std::string> r;
     for (const auto& s : scored) {
         if (r.size() >= max) break;
@@ -355,7 +362,7 @@ std::string missingSemicolonHint(const TokenList& t, const std::string& key) {
     for (std::size_t i = 1; i < t.size(); ++i)
         if (t[i].isWord() && t[i].pos.line > t[i - 1].pos.line)
             return " (missing ';' after entry '" + key + "', before '" + t[i].text + "' on line " +
-                   std::to_string(t[i].pos.line) + "?)";
+                std::to_string(t[i].pos.line) + "?)";
     return "";
 }
 

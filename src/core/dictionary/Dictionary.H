@@ -49,9 +49,9 @@ struct SourcePos {
 struct Token {
     enum class Kind { word, string, number, punct };
     Kind kind = Kind::word;
-    std::string text;      ///< word text, string contents (no quotes), number text, punct char
-    double number = 0;     ///< value if kind == number
-    bool integer = false;  ///< number written without '.', 'e'
+    std::string text; ///< word text, string contents (no quotes), number text, punct char
+    double number = 0; ///< value if kind == number
+    bool integer = false; ///< number written without '.', 'e'
     SourcePos pos;
     bool isPunct(char c) const { return kind == Kind::punct && text.size() == 1 && text[0] == c; }
     bool isWord() const { return kind == Kind::word; }
@@ -132,7 +132,7 @@ public:
     struct Entry {
         std::string key;
         SourcePos pos;
-        TokenList tokens;                 ///< for primitive entries
+        TokenList tokens; ///< for primitive entries
         std::shared_ptr<Dictionary> dict; ///< for dictionary entries
         bool quotedKey = false; ///< key was a quoted string: a regular expression ("(U|k).*")
         bool referenced = false; ///< a $name of the reading expanded it (a user variable)
@@ -151,9 +151,8 @@ private:
 };
 
 /// Header of an OpenFOAM file: FoamFile { version 2.0; format ..; class ..; object ..; }
-std::string foamHeader(const std::string& cls, const std::string& object,
-                       const std::string& format = "ascii", const std::string& location = "",
-                       const std::string& arch = "");
+std::string foamHeader(const std::string& cls, const std::string& object, const std::string& format = "ascii",
+                       const std::string& location = "", const std::string& arch = "");
 
 /// Levenshtein-closest of candidates to `word`, or "" when nothing is close.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);

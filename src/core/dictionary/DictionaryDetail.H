@@ -25,8 +25,7 @@ TokenList tokenize(const std::string& text, const std::shared_ptr<const std::str
 /// A token as it is written in a file (strings quoted and escaped).
 std::string tokenText(const Token& t);
 /// Tokens joined with OpenFOAM spacing: "hex (0 1 2) zone".
-std::string joinTokens(const TokenList& t, std::size_t begin = 0,
-                       std::size_t end = std::string::npos);
+std::string joinTokens(const TokenList& t, std::size_t begin = 0, std::size_t end = std::string::npos);
 /// Cut long text for messages ("abc ..." ).
 std::string shorten(const std::string& s, std::size_t max = 60);
 /// Shortest text that reads back as the same double ("0.1", "2000", "1e-05").
@@ -43,16 +42,14 @@ double evaluate(const std::string& expr, const SourcePos& pos);
 
 // ---- Parser.C ----
 /// Parse text (from file) into top; clears the parent pointers when done.
-void parseInto(Dictionary& top, const std::string& text,
-               const std::shared_ptr<const std::string>& file);
+void parseInto(Dictionary& top, const std::string& text, const std::shared_ptr<const std::string>& file);
 
 // ---- Dictionary.C ----
 std::string joinScope(const std::string& scope, const std::string& key);
 /// Set the scope of d (and of its sub-dictionaries) as if d lived at `scope`.
 void rescope(Dictionary& d, const std::string& scope);
 /// Candidates close to w (Levenshtein), best first, at most max of them.
-std::vector<std::string> closeMatches(const std::string& w, const std::vector<std::string>& c,
-                                      std::size_t max = 5);
+std::vector<std::string> closeMatches(const std::string& w, const std::vector<std::string>& c, std::size_t max = 5);
 /// "a, b, c" (at most max names, then "...").
 std::string listNames(const std::vector<std::string>& names, std::size_t max = 30);
 /// Entry named key: an exact match, else the last pattern key matching it (OpenFOAM's
@@ -66,7 +63,6 @@ std::string missingSemicolonHint(const TokenList& t, const std::string& key);
 /// " in 'soil/constitutive'" or "" at the top level.
 std::string where(const Dictionary& d);
 /// Throw "pos: keyword 'key' in 'scope': msg".
-[[noreturn]] void throwAt(const SourcePos& pos, const Dictionary& d, const std::string& key,
-                          const std::string& msg);
+[[noreturn]] void throwAt(const SourcePos& pos, const Dictionary& d, const std::string& key, const std::string& msg);
 
 } // namespace sgf::dictionaryDetail

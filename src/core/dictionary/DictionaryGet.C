@@ -54,9 +54,7 @@ public:
         if (x.number < static_cast<double>(lo) || x.number > static_cast<double>(hi)) failAt(i, range);
         try { // (LONG_MAX + 1 rounds to the double of LONG_MAX: the text decides)
             return std::stol(x.text);
-        } catch (const std::out_of_range&) {
-            failAt(i, range);
-        }
+        } catch (const std::out_of_range&) { failAt(i, range); }
     }
 
     bool boolean() const {
@@ -76,8 +74,7 @@ public:
     }
 
     std::string word() const {
-        if (t_.size() != 1 || t_[0].kind == Token::Kind::punct)
-            fail("a word or a quoted string");
+        if (t_.size() != 1 || t_[0].kind == Token::Kind::punct) fail("a word or a quoted string");
         return t_[0].text;
     }
 
@@ -101,8 +98,10 @@ public:
             if (!t_[i + 1 + k].isNumber()) fail(what);
             v[k] = t_[i + 1 + k].number;
         }
-        if constexpr (N == 3) return T(v[0], v[1], v[2]);
-        else return T(v[0], v[1], v[2], v[3], v[4], v[5]);
+        if constexpr (N == 3)
+            return T(v[0], v[1], v[2]);
+        else
+            return T(v[0], v[1], v[2], v[3], v[4], v[5]);
     }
 
     /// ( e e e ), N( e e e ) or N{ e }; elem(i) reads one element and advances i.
@@ -121,7 +120,8 @@ public:
         if (n >= 0 && t_[i].isPunct('{')) { // uniform list N{v}
             ++i;
             const E v = elem(i);
-            if (i >= t_.size() || !t_[i].isPunct('}')) failAt(i, "'}' closing the uniform list " + t_[0].text + "{...}");
+            if (i >= t_.size() || !t_[i].isPunct('}'))
+                failAt(i, "'}' closing the uniform list " + t_[0].text + "{...}");
             ++i;
             if (i != t_.size()) trailing(i);
             return std::vector<E>(static_cast<std::size_t>(n), v);
@@ -134,7 +134,8 @@ public:
         if (i != t_.size()) trailing(i);
         if (n >= 0 && static_cast<std::size_t>(n) != r.size())
             throwAt(t_[0].pos, d_, key_,
-                    "wrong list length: expected " + std::to_string(n) + " elements, found " + std::to_string(r.size()));
+                    "wrong list length: expected " + std::to_string(n) + " elements, found " +
+                        std::to_string(r.size()));
         return r;
     }
 
@@ -219,8 +220,7 @@ template SymmTensor Dictionary::get<SymmTensor>(const std::string&) const;
 template std::vector<double> Dictionary::get<std::vector<double>>(const std::string&) const;
 template std::vector<int> Dictionary::get<std::vector<int>>(const std::string&) const;
 template std::vector<long> Dictionary::get<std::vector<long>>(const std::string&) const;
-template std::vector<std::string>
-Dictionary::get<std::vector<std::string>>(const std::string&) const;
+template std::vector<std::string> Dictionary::get<std::vector<std::string>>(const std::string&) const;
 template std::vector<Vec3> Dictionary::get<std::vector<Vec3>>(const std::string&) const;
 
 template double Dictionary::getOrDefault<double>(const std::string&, const double&) const;
@@ -232,8 +232,7 @@ template Vec3 Dictionary::getOrDefault<Vec3>(const std::string&, const Vec3&) co
 template SymmTensor Dictionary::getOrDefault<SymmTensor>(const std::string&, const SymmTensor&) const;
 template std::vector<double> Dictionary::getOrDefault<std::vector<double>>(const std::string&,
                                                                            const std::vector<double>&) const;
-template std::vector<int> Dictionary::getOrDefault<std::vector<int>>(const std::string&,
-                                                                     const std::vector<int>&) const;
+template std::vector<int> Dictionary::getOrDefault<std::vector<int>>(const std::string&, const std::vector<int>&) const;
 template std::vector<long> Dictionary::getOrDefault<std::vector<long>>(const std::string&,
                                                                        const std::vector<long>&) const;
 template std::vector<std::string>

@@ -20,24 +20,46 @@ struct Function {
 
 const std::map<std::string, Function>& functions() {
     using V = const std::vector<double>&;
-    auto f1 = [](double (*fn)(double)) {
-        return Function{1, 1, [fn](V a) { return fn(a[0]); }};
-    };
+    auto f1 = [](double (*fn)(double)) { return Function{1, 1, [fn](V a) { return fn(a[0]); }}; };
     static const std::map<std::string, Function> table = {
-        {"sin", f1(std::sin)},     {"cos", f1(std::cos)},     {"tan", f1(std::tan)},
-        {"asin", f1(std::asin)},   {"acos", f1(std::acos)},   {"atan", f1(std::atan)},
-        {"sinh", f1(std::sinh)},   {"cosh", f1(std::cosh)},   {"tanh", f1(std::tanh)},
-        {"sqrt", f1(std::sqrt)},   {"cbrt", f1(std::cbrt)},   {"exp", f1(std::exp)},
-        {"log", f1(std::log)},     {"log10", f1(std::log10)}, {"abs", f1(std::fabs)},
-        {"mag", f1(std::fabs)},    {"floor", f1(std::floor)}, {"ceil", f1(std::ceil)},
+        {"sin", f1(std::sin)},
+        {"cos", f1(std::cos)},
+        {"tan", f1(std::tan)},
+        {"asin", f1(std::asin)},
+        {"acos", f1(std::acos)},
+        {"atan", f1(std::atan)},
+        {"sinh", f1(std::sinh)},
+        {"cosh", f1(std::cosh)},
+        {"tanh", f1(std::tanh)},
+        {"sqrt", f1(std::sqrt)},
+        {"cbrt", f1(std::cbrt)},
+        {"exp", f1(std::exp)},
+        {"log", f1(std::log)},
+        {"log10", f1(std::log10)},
+        {"abs", f1(std::fabs)},
+        {"mag", f1(std::fabs)},
+        {"floor", f1(std::floor)},
+        {"ceil", f1(std::ceil)},
         {"round", f1(std::round)},
         {"sqr", {1, 1, [](V a) { return a[0] * a[0]; }}},
         {"sign", {1, 1, [](V a) { return a[0] < 0 ? -1.0 : 1.0; }}},
         {"atan2", {2, 2, [](V a) { return std::atan2(a[0], a[1]); }}},
         {"pow", {2, 2, [](V a) { return std::pow(a[0], a[1]); }}},
         {"hypot", {2, 2, [](V a) { return std::hypot(a[0], a[1]); }}},
-        {"min", {1, -1, [](V a) { double m = a[0]; for (double x : a) m = std::fmin(m, x); return m; }}},
-        {"max", {1, -1, [](V a) { double m = a[0]; for (double x : a) m = std::fmax(m, x); return m; }}},
+        {"min",
+         {1, -1,
+          [](V a) {
+              double m = a[0];
+              for (double x : a) m = std::fmin(m, x);
+              return m;
+          }}},
+        {"max",
+         {1, -1,
+          [](V a) {
+              double m = a[0];
+              for (double x : a) m = std::fmax(m, x);
+              return m;
+          }}},
         {"pi", {0, 0, [](V) { return kPi; }}},
         // degToRad() alone is the factor pi/180 (as in OpenFOAM); degToRad(x) converts x
         {"degToRad", {0, 1, [](V a) { return (a.empty() ? 1.0 : a[0]) * kPi / 180.0; }}},
@@ -56,8 +78,7 @@ public:
         const double v = expr();
         ws();
         if (i_ < s_.size()) fail(std::string("unexpected '") + s_[i_] + "'");
-        if (!std::isfinite(v))
-            fail("the result is not a finite number (division by zero or a domain error?)", false);
+        if (!std::isfinite(v)) fail("the result is not a finite number (division by zero or a domain error?)", false);
         return v;
     }
 
@@ -88,19 +109,31 @@ private:
         double v = term();
         for (;;) {
             const char c = cur();
-            if (c == '+') { ++i_; v += term(); }
-            else if (c == '-') { ++i_; v -= term(); }
-            else return v;
+            if (c == '+') {
+                ++i_;
+                v += term();
+            } else if (c == '-') {
+                ++i_;
+                v -= term();
+            } else
+                return v;
         }
     }
     double term() {
         double v = unary();
         for (;;) {
             const char c = cur();
-            if (c == '*') { ++i_; v *= unary(); }
-            else if (c == '/') { ++i_; v /= unary(); }
-            else if (c == '%') { ++i_; v = std::fmod(v, unary()); }
-            else return v;
+            if (c == '*') {
+                ++i_;
+                v *= unary();
+            } else if (c == '/') {
+                ++i_;
+                v /= unary();
+            } else if (c == '%') {
+                ++i_;
+                v = std::fmod(v, unary());
+            } else
+                return v;
         }
     }
     double unary() {
@@ -111,8 +144,14 @@ private:
         if (depth_ > kMaxNesting)
             fail("nested more than " + std::to_string(kMaxNesting) + " levels deep (parentheses, signs, powers)");
         const char c = cur();
-        if (c == '-') { ++i_; return -unary(); }
-        if (c == '+') { ++i_; return unary(); }
+        if (c == '-') {
+            ++i_;
+            return -unary();
+        }
+        if (c == '+') {
+            ++i_;
+            return unary();
+        }
         return power();
     }
     double power() {
@@ -141,8 +180,7 @@ private:
         }
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             const std::size_t start = i_;
-            while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
-                ++i_;
+            while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_')) ++i_;
             return call(s_.substr(start, i_ - start), start);
         }
         if (c == '\0') fail("unexpected end of expression (expected a number, '(' or a function)");
@@ -178,8 +216,8 @@ private:
         const int n = static_cast<int>(args.size());
         if (n < f.minArgs || (f.maxArgs >= 0 && n > f.maxArgs)) {
             std::string want = f.minArgs == f.maxArgs ? std::to_string(f.minArgs)
-                               : f.maxArgs < 0       ? "at least " + std::to_string(f.minArgs)
-                                 : std::to_string(f.minArgs) + " or " + std::to_string(f.maxArgs);
+                : f.maxArgs < 0                       ? "at least " + std::to_string(f.minArgs)
+                                                      : std::to_string(f.minArgs) + " or " + std::to_string(f.maxArgs);
             i_ = start;
             fail("'" + name + "' takes " + want + " argument(s), found " + std::to_string(n));
         }

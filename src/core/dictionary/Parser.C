@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 using Entry = Dictionary::Entry;
 
 const std::vector<std::string> kDirectives = {"#include", "#includeIfPresent", "#sinclude",
-                                              "#remove", "#inputMode", "#eval"};
+                                              "#remove",  "#inputMode",        "#eval"};
 
 /// Limits of what one reading may build (Dictionary.H, "Limits"): deeper nesting would
 /// overflow the stack of the recursive reader, more copies would exhaust the memory.
@@ -48,7 +48,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
         if (c == sep) {
             if (!cur.empty()) r.push_back(cur);
             cur.clear();
-        } else cur += c;
+        } else
+            cur += c;
     }
     if (!cur.empty()) r.push_back(cur);
     return r;
@@ -68,11 +69,9 @@ struct Cursor {
 
 class Parser {
 public:
-    explicit Parser(const std::shared_ptr<const std::string>& topFile)
-        : topFile_(topFile ? *topFile : std::string()) {}
+    explicit Parser(const std::shared_ptr<const std::string>& topFile) : topFile_(topFile ? *topFile : std::string()) {}
 
-    void parseText(Dictionary& d, const std::string& text, const std::shared_ptr<const std::string>& file,
-                   int depth) {
+    void parseText(Dictionary& d, const std::string& text, const std::shared_ptr<const std::string>& file, int depth) {
         TokenList toks = tokenize(text, file);
         int lines = 1;
         for (char c : text) lines += c == '\n';
@@ -83,14 +82,15 @@ public:
 
 private:
     std::string topFile_;
-    int nesting_ = 0;               ///< dictionaries open now, across #include files
-    std::size_t expanded_ = 0;      ///< tokens copied by $ expansion so far
+    int nesting_ = 0; ///< dictionaries open now, across #include files
+    std::size_t expanded_ = 0; ///< tokens copied by $ expansion so far
     /// Count tokens copied by a $ expansion; refuse a reading that copies too many.
     void countExpansion(std::size_t n, const Token& at) {
         expanded_ += n;
         if (expanded_ > kMaxExpandedTokens)
-            fail(at.pos, "'" + at.text + "': $ expansions copied more than " + std::to_string(kMaxExpandedTokens) +
-                             " tokens (does a variable expand to itself, twice, level after level?)");
+            fail(at.pos,
+                 "'" + at.text + "': $ expansions copied more than " + std::to_string(kMaxExpandedTokens) +
+                     " tokens (does a variable expand to itself, twice, level after level?)");
     }
     static std::size_t tokenCount(const Dictionary& d) {
         std::size_t n = 0;
@@ -148,8 +148,7 @@ private:
         auto& lits = literal_[&d];
         const auto it = lits.find(key.text);
         if (it != lits.end() && it->second.file.get() == key.pos.file.get())
-            fail(key.pos, "duplicate keyword '" + key.text + "'" + inScope(d) + " (first at " +
-                              it->second.str() + ")");
+            fail(key.pos, "duplicate keyword '" + key.text + "'" + inScope(d) + " (first at " + it->second.str() + ")");
     }
     void recordLiteral(Dictionary& d, const Token& key) { literal_[&d][key.text] = key.pos; }
 
@@ -158,9 +157,10 @@ private:
         for (;;) {
             if (c.atEnd()) {
                 if (open)
-                    fail(open->pos, "unbalanced braces: '{' of dictionary '" + d.scope() +
-                                        "' is never closed (reached the end of the file at line " +
-                                        std::to_string(c.lastLine) + ")");
+                    fail(open->pos,
+                         "unbalanced braces: '{' of dictionary '" + d.scope() +
+                             "' is never closed (reached the end of the file at line " + std::to_string(c.lastLine) +
+                             ")");
                 return;
             }
             const Token& t = c.next();
@@ -169,22 +169,24 @@ private:
                 fail(t.pos, "unbalanced braces: '}' without a matching '{'");
             }
             if (t.isPunct(';')) continue;
-            if (t.isWord() && t.text[0] == '#') directive(d, c, t, depth);
-            else if (t.isWord() && t.text[0] == '$') mergeVariable(d, t);
+            if (t.isWord() && t.text[0] == '#')
+                directive(d, c, t, depth);
+            else if (t.isWord() && t.text[0] == '$')
+                mergeVariable(d, t);
             else if (depth > 0 && !open && t.text == "FoamFile") { // header of an included file
                 Dictionary scratch;
                 scratch.parent = &d;
                 parseEntry(scratch, c, t, depth);
                 forget(scratch);
-            } else if (t.isWord() || t.kind == Token::Kind::string) parseEntry(d, c, t, depth);
+            } else if (t.isWord() || t.kind == Token::Kind::string)
+                parseEntry(d, c, t, depth);
             else
                 fail(t.pos, "expected a keyword" + inScope(d) + ", found '" + tokenText(t) + "'");
         }
     }
 
     void parseEntry(Dictionary& d, Cursor& c, const Token& key, int depth) {
-        if (c.atEnd())
-            fail(key.pos, "missing ';' after entry '" + key.text + "'? (reached the end of the file)");
+        if (c.atEnd()) fail(key.pos, "missing ';' after entry '" + key.text + "'? (reached the end of the file)");
         checkDuplicate(d, key);
         if (c.peek().isPunct('{')) {
             const Token& open = c.next();
@@ -202,8 +204,9 @@ private:
             target->parent = &d;
             recordLiteral(d, key);
             if (++nesting_ > kMaxNesting)
-                fail(open.pos, "dictionaries nested more than " + std::to_string(kMaxNesting) + " levels deep (at '" +
-                                   shorten(key.text) + "'; the limit of Dictionary.H)");
+                fail(open.pos,
+                     "dictionaries nested more than " + std::to_string(kMaxNesting) + " levels deep (at '" +
+                         shorten(key.text) + "'; the limit of Dictionary.H)");
             parseEntries(*target, c, &open, depth);
             --nesting_;
             return;
@@ -220,9 +223,9 @@ private:
         { // size it: tokens up to the ';' that ends the entry (a guess when brackets are wrong)
             std::size_t j = c.i;
             for (int depth = 0; j < c.t.size() && !(depth == 0 && c.t[j].isPunct(';')); ++j)
-                depth += c.t[j].isPunct('(') || c.t[j].isPunct('[') || c.t[j].isPunct('{')   ? 1
-                         : c.t[j].isPunct(')') || c.t[j].isPunct(']') || c.t[j].isPunct('}') ? -1
-                                                                                             : 0;
+                depth += c.t[j].isPunct('(') || c.t[j].isPunct('[') || c.t[j].isPunct('{') ? 1
+                    : c.t[j].isPunct(')') || c.t[j].isPunct(']') || c.t[j].isPunct('}')    ? -1
+                                                                                           : 0;
             out.reserve(j - c.i);
         }
         std::vector<std::pair<char, int>> open; // bracket, line
@@ -233,9 +236,9 @@ private:
         for (;;) {
             if (c.atEnd()) {
                 if (!open.empty())
-                    fail(c.at(open.back().second), "unbalanced brackets: '" + std::string(1, open.back().first) +
-                                                       "' in entry '" + key.text +
-                                                       "' is never closed (reached the end of the file)");
+                    fail(c.at(open.back().second),
+                         "unbalanced brackets: '" + std::string(1, open.back().first) + "' in entry '" + key.text +
+                             "' is never closed (reached the end of the file)");
                 fail(c.at(prevLine), missing + " (reached the end of the file)");
             }
             const Token& p = c.peek();
@@ -250,34 +253,38 @@ private:
                 // of a later line is most likely two entries ("a 1\nb 2;"). OpenFOAM's multi-line
                 // layout ("boxMesh\n(1 2 3)\nsimpleGrading (1 1 1);") starts on a new line.
                 if (nRaw > 0 && sameLineStart && p.pos.line > prevLine && p.isWord())
-                    fail(c.at(prevLine), missing + " (the value goes on with '" + p.text + "' on line " +
-                                             std::to_string(p.pos.line) + ")");
+                    fail(c.at(prevLine),
+                         missing + " (the value goes on with '" + p.text + "' on line " + std::to_string(p.pos.line) +
+                             ")");
             }
             Token& t = c.take();
             ++nRaw;
             prevLine = t.pos.line;
             if (t.isPunct('(') || t.isPunct('[') || t.isPunct('{')) {
                 if (static_cast<int>(open.size()) + nesting_ >= kMaxNesting)
-                    fail(t.pos, "lists nested more than " + std::to_string(kMaxNesting) + " levels deep in entry '" +
-                                    shorten(key.text) + "' (the limit of Dictionary.H)");
+                    fail(t.pos,
+                         "lists nested more than " + std::to_string(kMaxNesting) + " levels deep in entry '" +
+                             shorten(key.text) + "' (the limit of Dictionary.H)");
                 open.emplace_back(t.text[0], t.pos.line);
                 out.push_back(std::move(t));
             } else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) {
                 const char want = t.text[0] == ')' ? '(' : t.text[0] == ']' ? '[' : '{';
                 if (open.empty())
-                    fail(t.pos, "unbalanced brackets: '" + t.text + "' without a matching '" +
-                                    std::string(1, want) + "' in entry '" + key.text + "'");
+                    fail(t.pos,
+                         "unbalanced brackets: '" + t.text + "' without a matching '" + std::string(1, want) +
+                             "' in entry '" + key.text + "'");
                 if (open.back().first != want)
-                    fail(t.pos, "unbalanced brackets: '" + t.text + "' does not match '" +
-                                    std::string(1, open.back().first) + "' opened at line " +
-                                    std::to_string(open.back().second) + " in entry '" + key.text + "'");
+                    fail(t.pos,
+                         "unbalanced brackets: '" + t.text + "' does not match '" + std::string(1, open.back().first) +
+                             "' opened at line " + std::to_string(open.back().second) + " in entry '" + key.text + "'");
                 open.pop_back();
                 out.push_back(std::move(t));
             } else if (t.isPunct(';')) {
                 if (open.back().first != '{')
-                    fail(t.pos, "unbalanced brackets: '" + std::string(1, open.back().first) + "' opened at line " +
-                                    std::to_string(open.back().second) + " in entry '" + key.text +
-                                    "' is not closed before ';'");
+                    fail(t.pos,
+                         "unbalanced brackets: '" + std::string(1, open.back().first) + "' opened at line " +
+                             std::to_string(open.back().second) + " in entry '" + key.text +
+                             "' is not closed before ';'");
                 out.push_back(std::move(t));
             } else if (t.isWord() && t.text[0] == '$') {
                 const Entry& e = lookup(d, t, "entry '" + key.text + "'" + where(d));
@@ -288,8 +295,9 @@ private:
                         dictValue = std::make_shared<Dictionary>(*e.dict);
                         dictValue->setPos(key.pos);
                     } else {
-                        fail(t.pos, "'" + t.text + "' names a dictionary: use it alone ('" + key.text + " " +
-                                        t.text + ";') or at keyword position to merge it");
+                        fail(t.pos,
+                             "'" + t.text + "' names a dictionary: use it alone ('" + key.text + " " + t.text +
+                                 ";') or at keyword position to merge it");
                     }
                 }
                 for (Token x : e.tokens) {
@@ -302,8 +310,9 @@ private:
                 const Token& ex = c.next();
                 out.push_back(numberToken(evaluate(expandInExpression(d, ex, key), ex.pos), t.pos));
             } else if (t.isWord() && t.text[0] == '#' && t.text.size() > 1) {
-                fail(t.pos, "'" + t.text + "' cannot be used inside the value of entry '" + key.text +
-                                "' (missing ';' before it?)");
+                fail(t.pos,
+                     "'" + t.text + "' cannot be used inside the value of entry '" + key.text +
+                         "' (missing ';' before it?)");
             } else {
                 out.push_back(std::move(t));
             }
@@ -325,8 +334,8 @@ private:
                 if (e == std::string::npos) fail(ex.pos, "#eval: unterminated '${' in '" + shorten(s) + "'");
                 j = e + 1;
             } else {
-                while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' ||
-                                        s[j] == ':' || s[j] == '.'))
+                while (j < s.size() &&
+                       (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == ':' || s[j] == '.'))
                     ++j;
                 while (j > i + 1 && s[j - 1] == '.') --j;
             }
@@ -337,8 +346,9 @@ private:
             const Entry& e = lookup(d, v, "#eval of entry '" + key.text + "'" + where(d));
             const_cast<Entry&>(e).referenced = true;
             if (e.dict || e.tokens.size() != 1 || !e.tokens[0].isNumber())
-                fail(ex.pos, "#eval in entry '" + key.text + "': '" + v.text + "' is not a number (it is '" +
-                                 (e.dict ? std::string("a dictionary") : shorten(joinTokens(e.tokens))) + "')");
+                fail(ex.pos,
+                     "#eval in entry '" + key.text + "': '" + v.text + "' is not a number (it is '" +
+                         (e.dict ? std::string("a dictionary") : shorten(joinTokens(e.tokens))) + "')");
             r += "(" + tokenText(e.tokens[0]) + ")";
             i = j;
         }
@@ -360,8 +370,10 @@ private:
             const auto close = closeMatches(missing, cands);
             if (!close.empty())
                 msg += "; did you mean '$" + close[0] + "'? (close names: " + listNames(close) + ")";
-            else if (cands.empty()) msg += "; no names are defined there";
-            else msg += "; no similar name is defined (names there: " + listNames(cands, 15) + ")";
+            else if (cands.empty())
+                msg += "; no names are defined there";
+            else
+                msg += "; no similar name is defined (names there: " + listNames(cands, 15) + ")";
             fail(t.pos, msg);
         };
         auto descend = [&](const Dictionary* cur, const std::vector<std::string>& parts,
@@ -377,8 +389,9 @@ private:
                 }
                 e = findVar(*cur, p);
                 if (!e)
-                    return undefined(p, "no entry '" + p + "' in " +
-                                               (cur->scope().empty() ? "the top level" : "'" + cur->scope() + "'"),
+                    return undefined(p,
+                                     "no entry '" + p + "' in " +
+                                         (cur->scope().empty() ? "the top level" : "'" + cur->scope() + "'"),
                                      keysOf(*cur));
                 if (k + 1 < parts.size()) {
                     if (!e->dict) fail(t.pos, "'" + t.text + "' in " + usedIn + ": '" + p + "' is not a dictionary");
@@ -389,8 +402,7 @@ private:
             return *e;
         };
         if (name[0] == ':' || name[0] == '^') return descend(root, split(name.substr(1), '.'), 0);
-        if (name.find('/') != std::string::npos)
-            return descend(name[0] == '/' ? root : &d, split(name, '/'), 0);
+        if (name.find('/') != std::string::npos) return descend(name[0] == '/' ? root : &d, split(name, '/'), 0);
         if (name[0] == '.') { // $..a: one '.' per level up, then dotted path
             std::size_t dots = name.find_first_not_of('.');
             if (dots == std::string::npos) fail(t.pos, "'" + t.text + "' in " + usedIn + " does not name an entry");
@@ -407,8 +419,7 @@ private:
         if (name.find('.') != std::string::npos) { // a.b.c: first part in scope, then down
             const auto parts = split(name, '.');
             for (const Dictionary* p = &d; p; p = p->parent)
-                if (const Entry* e = findVar(*p, parts[0]); e && e->dict)
-                    return descend(e->dict.get(), parts, 1);
+                if (const Entry* e = findVar(*p, parts[0]); e && e->dict) return descend(e->dict.get(), parts, 1);
         }
         return undefined(name, "'" + name + "' is not defined in this or an enclosing dictionary", visible);
     }
@@ -417,8 +428,9 @@ private:
         const Entry& e = lookup(d, t, "keyword position" + where(d));
         const_cast<Entry&>(e).referenced = true;
         if (!e.dict)
-            fail(t.pos, "'" + t.text + "' at keyword position must name a dictionary to merge, but it is '" +
-                            shorten(joinTokens(e.tokens)) + "' (missing keyword?)");
+            fail(t.pos,
+                 "'" + t.text + "' at keyword position must name a dictionary to merge, but it is '" +
+                     shorten(joinTokens(e.tokens)) + "' (missing keyword?)");
         countExpansion(tokenCount(*e.dict), t);
         const Dictionary src = *e.dict; // copy: d may be e.dict or contain it
         for (const Entry& x : src.entries()) mergeEntry(d, x);
@@ -449,10 +461,11 @@ private:
         };
         if (n == "#include" || n == "#includeIfPresent" || n == "#sinclude") {
             include(d, t, argument("a file name"), n != "#include", depth);
-        } else if (n == "#includeEtc" || n == "#includeFunc" || n == "#includeFunction" ||
-                   n == "#codeStream" || n == "#calc" || n == "#includeModel") {
-            fail(t.pos, n + " is not supported by sphGeoFoam" +
-                            (n == "#includeEtc" ? std::string(" (copy the file into the case and use #include)") : ""));
+        } else if (n == "#includeEtc" || n == "#includeFunc" || n == "#includeFunction" || n == "#codeStream" ||
+                   n == "#calc" || n == "#includeModel") {
+            fail(t.pos,
+                 n + " is not supported by sphGeoFoam" +
+                     (n == "#includeEtc" ? std::string(" (copy the file into the case and use #include)") : ""));
         } else if (n == "#remove") {
             std::vector<std::string> keys;
             if (!c.atEnd() && c.peek().isPunct('(')) {
@@ -480,8 +493,9 @@ private:
             fail(t.pos, "#eval can only be used in an entry value, e.g. 'x #eval{ 2*$a };'");
         } else {
             const std::string best = closestMatch(n, kDirectives);
-            fail(t.pos, "unknown directive '" + n + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
-                            "; known: " + listNames(kDirectives) + ", #includeEtc (not supported)");
+            fail(t.pos,
+                 "unknown directive '" + n + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                     "; known: " + listNames(kDirectives) + ", #includeEtc (not supported)");
         }
     }
 
@@ -503,12 +517,14 @@ private:
                 while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
                 name = s.substr(i + 1, j - i - 1);
             }
-            if (const char* v = std::getenv(name.c_str())) r += v;
+            if (const char* v = std::getenv(name.c_str()))
+                r += v;
             else if (name == "FOAM_CASE") {
                 // absolute, as OpenFOAM's: the name is not taken relative to the including file
                 const fs::path caseDir = fs::absolute(fs::path(topFile_)).parent_path().parent_path();
                 r += caseDir.lexically_normal().string();
-            } else fail(at.pos, "undefined environment variable '$" + name + "' in #include file name '" + s + "'");
+            } else
+                fail(at.pos, "undefined environment variable '$" + name + "' in #include file name '" + s + "'");
             i = j;
         }
         return r;
@@ -520,8 +536,9 @@ private:
         if (p.is_relative() && t.pos.file) p = fs::path(*t.pos.file).parent_path() / p;
         p = p.lexically_normal();
         if (depth >= kMaxIncludeDepth)
-            fail(t.pos, "#include nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (does '" + raw +
-                            "' include itself?)");
+            fail(t.pos,
+                 "#include nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (does '" + raw +
+                     "' include itself?)");
         std::string text;
         if (!readWholeFile(p, text)) {
             if (optional) return;

@@ -16,8 +16,7 @@ bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; 
 
 /// Characters that end a word (OpenFOAM word::valid, plus brackets).
 bool isDelim(char c) {
-    return isSpace(c) || c == '"' || c == '\'' || c == '/' || c == ';' || c == '{' || c == '}' ||
-           c == '[' || c == ']';
+    return isSpace(c) || c == '"' || c == '\'' || c == '/' || c == ';' || c == '{' || c == '}' || c == '[' || c == ']';
 }
 
 class Lexer {
@@ -30,13 +29,17 @@ public:
             skipSpaceAndComments();
             if (i_ >= s_.size()) break;
             const char c = s_[i_];
-            if (c == '"') readString();
-            else if (c == '#') readHash();
-            else if (c == '$') readVariable();
+            if (c == '"')
+                readString();
+            else if (c == '#')
+                readHash();
+            else if (c == '$')
+                readVariable();
             else if (std::strchr("()[]{};,/'", c)) {
                 push(Token::Kind::punct, std::string(1, c), line_);
                 ++i_;
-            } else readWordOrNumber();
+            } else
+                readWordOrNumber();
         }
         return std::move(out_);
     }
@@ -60,12 +63,14 @@ private:
         int line = 1;
         for (const char ch : s_) {
             const auto c = static_cast<unsigned char>(ch);
-            if (c == '\n') ++line;
+            if (c == '\n')
+                ++line;
             else if ((c < 0x20 && c != '\t' && c != '\r' && c != '\f' && c != '\v') || c == 0x7f) {
                 char hex[8];
                 std::snprintf(hex, sizeof hex, "0x%02x", c);
-                fail(line, std::string("invalid byte ") + hex +
-                               " (a control character: is this a text file? dictionaries are plain text)");
+                fail(line,
+                     std::string("invalid byte ") + hex +
+                         " (a control character: is this a text file? dictionaries are plain text)");
             }
         }
     }
@@ -89,8 +94,7 @@ private:
             } else if (c == '/' && at(i_ + 1) == '*') {
                 const int start = line_;
                 const std::size_t e = s_.find("*/", i_ + 2);
-                if (e == std::string::npos)
-                    fail(start, "unterminated comment: '/*' is never closed by '*/'");
+                if (e == std::string::npos) fail(start, "unterminated comment: '/*' is never closed by '*/'");
                 countLines(i_, e + 2);
                 i_ = e + 2;
             } else {
@@ -140,7 +144,8 @@ private:
         int depth = 0;
         const std::size_t open = i_;
         for (std::size_t k = i_; k < s_.size(); ++k) {
-            if (s_[k] == '{') ++depth;
+            if (s_[k] == '{')
+                ++depth;
             else if (s_[k] == '}' && --depth == 0) {
                 countLines(open, k);
                 i_ = k + 1;
@@ -223,8 +228,7 @@ private:
         const char c = at(k);
         if (isDigit(c)) return true;
         if (c == '.') return isDigit(at(k + 1));
-        if (c == '+' || c == '-')
-            return isDigit(at(k + 1)) || (at(k + 1) == '.' && isDigit(at(k + 2)));
+        if (c == '+' || c == '-') return isDigit(at(k + 1)) || (at(k + 1) == '.' && isDigit(at(k + 2)));
         return false;
     }
 
@@ -283,8 +287,8 @@ std::string joinTokens(const TokenList& t, std::size_t begin, std::size_t end) {
         if (k > begin) {
             const Token& a = t[k - 1];
             const Token& b = t[k];
-            const bool tight = a.isPunct('(') || a.isPunct('[') || a.isPunct('{') || b.isPunct(')') ||
-                               b.isPunct(']') || b.isPunct('}') || b.isPunct(';');
+            const bool tight = a.isPunct('(') || a.isPunct('[') || a.isPunct('{') || b.isPunct(')') || b.isPunct(']') ||
+                b.isPunct('}') || b.isPunct(';');
             if (!tight) r += ' ';
         }
         r += tokenText(t[k]);
@@ -314,8 +318,7 @@ Token numberToken(double v, const SourcePos& pos) {
     t.kind = Token::Kind::number;
     t.number = v;
     t.text = formatNumber(v);
-    t.integer = std::floor(v) == v && std::fabs(v) < 1e15 &&
-                t.text.find_first_of(".eE") == std::string::npos;
+    t.integer = std::floor(v) == v && std::fabs(v) < 1e15 && t.text.find_first_of(".eE") == std::string::npos;
     t.pos = pos;
     return t;
 }
@@ -325,9 +328,7 @@ bool isPlainWord(const std::string& s) {
     try {
         const TokenList t = tokenize(s, nullptr);
         return t.size() == 1 && t[0].kind == Token::Kind::word && t[0].text == s;
-    } catch (const InputError&) {
-        return false;
-    }
+    } catch (const InputError&) { return false; }
 }
 
 } // namespace sgf::dictionaryDetail

@@ -11,9 +11,24 @@ struct Vec3 {
     constexpr Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
     double& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
     double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
-    Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-    Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-    Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
+    Vec3& operator+=(const Vec3& o) {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+        return *this;
+    }
+    Vec3& operator-=(const Vec3& o) {
+        x -= o.x;
+        y -= o.y;
+        z -= o.z;
+        return *this;
+    }
+    Vec3& operator*=(double s) {
+        x *= s;
+        y *= s;
+        z *= s;
+        return *this;
+    }
 };
 inline Vec3 operator+(Vec3 a, const Vec3& b) { return a += b; }
 inline Vec3 operator-(Vec3 a, const Vec3& b) { return a -= b; }
@@ -36,13 +51,31 @@ struct SymmTensor {
     static constexpr SymmTensor identity() { return {1, 0, 0, 1, 0, 1}; }
     double tr() const { return xx + yy + zz; }
     SymmTensor& operator+=(const SymmTensor& o) {
-        xx += o.xx; xy += o.xy; xz += o.xz; yy += o.yy; yz += o.yz; zz += o.zz; return *this;
+        xx += o.xx;
+        xy += o.xy;
+        xz += o.xz;
+        yy += o.yy;
+        yz += o.yz;
+        zz += o.zz;
+        return *this;
     }
     SymmTensor& operator-=(const SymmTensor& o) {
-        xx -= o.xx; xy -= o.xy; xz -= o.xz; yy -= o.yy; yz -= o.yz; zz -= o.zz; return *this;
+        xx -= o.xx;
+        xy -= o.xy;
+        xz -= o.xz;
+        yy -= o.yy;
+        yz -= o.yz;
+        zz -= o.zz;
+        return *this;
     }
     SymmTensor& operator*=(double s) {
-        xx *= s; xy *= s; xz *= s; yy *= s; yz *= s; zz *= s; return *this;
+        xx *= s;
+        xy *= s;
+        xz *= s;
+        yy *= s;
+        yz *= s;
+        zz *= s;
+        return *this;
     }
     double operator()(int i, int j) const {
         static constexpr int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};

@@ -22,8 +22,7 @@ Description
 
 namespace sgf {
 
-template <class Base, class... Args>
-class Registry {
+template <class Base, class... Args> class Registry {
 public:
     using Constructor = std::function<std::unique_ptr<Base>(Args...)>;
 
@@ -70,10 +69,12 @@ public:
 #define SGF_REGISTER_CONCAT(a, b) SGF_REGISTER_CONCAT2(a, b)
 /// Register `Model` (derived from Family) under `name` in Family::Registry, with a one-line
 /// description for -list.
-#define SGF_REGISTER(Family, Model, name, description)                                     \
-    namespace {                                                                            \
-    const bool SGF_REGISTER_CONCAT(registered_, Model) = Family::Registry::add(          \
-        name, [](auto&&... a) -> std::unique_ptr<Family> {                                 \
-            return std::make_unique<Model>(std::forward<decltype(a)>(a)...);               \
-        }, description);                                                                   \
+#define SGF_REGISTER(Family, Model, name, description)                                                                 \
+    namespace {                                                                                                        \
+    const bool SGF_REGISTER_CONCAT(registered_, Model) = Family::Registry::add(                                        \
+        name,                                                                                                          \
+        [](auto&&... a) -> std::unique_ptr<Family> {                                                                   \
+            return std::make_unique<Model>(std::forward<decltype(a)>(a)...);                                           \
+        },                                                                                                             \
+        description);                                                                                                  \
     }

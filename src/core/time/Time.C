@@ -48,8 +48,9 @@ Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
             if (std::abs(t.first - startTime_) <= 1e-12 * std::max(1.0, std::abs(startTime_)))
                 startTimeName_ = t.second;
         if (startTimeName_.empty())
-            d.error("startTime", "no time folder for startTime " + timeName(startTime_) +
-                                     " in " + caseDir_.string() + " (run setParticles first?)");
+            d.error("startTime",
+                    "no time folder for startTime " + timeName(startTime_) + " in " + caseDir_.string() +
+                        " (run setParticles first?)");
     } else {
         if (times.empty())
             d.error("startFrom", "no time folders in " + caseDir_.string() + " (run setParticles first?)");
@@ -58,8 +59,9 @@ Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
         startTimeName_ = t.second;
     }
     if (endTime_ < startTime_)
-        d.error("endTime", "endTime " + timeName(endTime_) + " is before the start time " + startTimeName_ +
-                               " (startFrom " + startFrom + "): nothing to run");
+        d.error("endTime",
+                "endTime " + timeName(endTime_) + " is before the start time " + startTimeName_ + " (startFrom " +
+                    startFrom + "): nothing to run");
     time_ = startTime_;
     checkSteps();
     deltaT_ = deltaTRequested_;
@@ -72,25 +74,34 @@ void Time::read() {
     controlDict_ = Dictionary::fromFile(controlDictPath());
     controlDictStamp_ = fs::last_write_time(controlDictPath());
     const Dictionary& d = controlDict_;
-    d.checkKeywordsAllowingVariables({"FoamFile", "application", "startFrom", "startTime", "stopAt", "endTime",
-                     "deltaT", "writeControl", "writeInterval", "purgeWrite", "writeFormat",
-                     "writePrecision", "writeCompression", "timeFormat", "timePrecision",
-                     "runTimeModifiable", "adjustTimeStep", "maxCo", "maxDeltaT", "functions",
-                     "outputFormat", "libs", "minDeltaT", "minDeltaTRatio", "maxSpeed",
-                     "maxKineticEnergy"});
+    d.checkKeywordsAllowingVariables({"FoamFile",         "application",
+                                      "startFrom",        "startTime",
+                                      "stopAt",           "endTime",
+                                      "deltaT",           "writeControl",
+                                      "writeInterval",    "purgeWrite",
+                                      "writeFormat",      "writePrecision",
+                                      "writeCompression", "timeFormat",
+                                      "timePrecision",    "runTimeModifiable",
+                                      "adjustTimeStep",   "maxCo",
+                                      "maxDeltaT",        "functions",
+                                      "outputFormat",     "libs",
+                                      "minDeltaT",        "minDeltaTRatio",
+                                      "maxSpeed",         "maxKineticEnergy"});
     // a number in (lo, hi] (or [lo, hi] with closedLow); the message gives the range
     auto number = [&](const std::string& key, double v, double lo, double hi, const std::string& what,
                       bool closedLow = false) {
         if (!(closedLow ? v >= lo : v > lo) || !(v <= hi))
-            d.error(key, "expected " + what + ", found " + numberText(v) + "; valid range " +
-                             (closedLow ? "[" : "(") + numberText(lo) + ", " + numberText(hi) + "]");
+            d.error(key,
+                    "expected " + what + ", found " + numberText(v) + "; valid range " + (closedLow ? "[" : "(") +
+                        numberText(lo) + ", " + numberText(hi) + "]");
         return v;
     };
     auto integer = [&](const std::string& key, long deflt, long lo, long hi, const std::string& what) {
         const double v = d.getOrDefault<double>(key, static_cast<double>(deflt));
         if (!(v >= lo && v <= hi) || std::floor(v) != v)
-            d.error(key, "expected " + what + " (a whole number from " + std::to_string(lo) + " to " +
-                             std::to_string(hi) + "), found " + numberText(v));
+            d.error(key,
+                    "expected " + what + " (a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                        "), found " + numberText(v));
         return static_cast<long>(v);
     };
     endTime_ = number("endTime", d.get<double>("endTime"), -1e300, 1e300, "a finite end time [s]");
@@ -98,18 +109,20 @@ void Time::read() {
     const std::string stop =
         d.getWordOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
     stopAt_ = stop == "endTime" ? StopAt::endTime
-            : stop == "writeNow" ? StopAt::writeNow
-            : stop == "noWriteNow" ? StopAt::noWriteNow : StopAt::nextWrite;
+        : stop == "writeNow"    ? StopAt::writeNow
+        : stop == "noWriteNow"  ? StopAt::noWriteNow
+                                : StopAt::nextWrite;
     const std::string wc = d.getWordOrDefault(
         "writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"}, "timeStep");
     writeControl_ = wc == "timeStep" ? WriteControl::timeStep
-                  : wc == "runTime" ? WriteControl::runTime
-                  : wc == "adjustableRunTime" ? WriteControl::adjustableRunTime
-                  : wc == "clockTime" ? WriteControl::clockTime : WriteControl::cpuTime;
+        : wc == "runTime"            ? WriteControl::runTime
+        : wc == "adjustableRunTime"  ? WriteControl::adjustableRunTime
+        : wc == "clockTime"          ? WriteControl::clockTime
+                                     : WriteControl::cpuTime;
     if (!d.found("writeInterval")) d.get<double>("writeInterval"); // the usual "missing keyword" message
     if (writeControl_ == WriteControl::timeStep)
-        writeInterval_ = static_cast<double>(
-            integer("writeInterval", 1, 1, 1000000000000L, "the number of steps between writes (writeControl timeStep)"));
+        writeInterval_ = static_cast<double>(integer("writeInterval", 1, 1, 1000000000000L,
+                                                     "the number of steps between writes (writeControl timeStep)"));
     else
         writeInterval_ = number("writeInterval", d.get<double>("writeInterval"), 0, 1e300,
                                 "a positive interval [s] (writeControl " + wc + ")");
@@ -119,19 +132,20 @@ void Time::read() {
     timePrecision_ = static_cast<int>(integer("timePrecision", 6, 1, 17, "significant digits of time names"));
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
     adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
-    maxCo_ = number("maxCo", d.getOrDefault<double>("maxCo", 0.3), 0, 1,
-                    "a Courant number: the step is maxCo h/(c + |U|)");
-    maxDeltaT_ = number("maxDeltaT", d.getOrDefault<double>("maxDeltaT", 1e30), 0, 1e300, "a positive largest step [s]");
-    minDeltaT_ = d.found("minDeltaT") ? number("minDeltaT", d.get<double>("minDeltaT"), 0, 1e300,
-                                               "a positive smallest stable step [s]")
-                                      : 0;
+    maxCo_ =
+        number("maxCo", d.getOrDefault<double>("maxCo", 0.3), 0, 1, "a Courant number: the step is maxCo h/(c + |U|)");
+    maxDeltaT_ =
+        number("maxDeltaT", d.getOrDefault<double>("maxDeltaT", 1e30), 0, 1e300, "a positive largest step [s]");
+    minDeltaT_ = d.found("minDeltaT")
+        ? number("minDeltaT", d.get<double>("minDeltaT"), 0, 1e300, "a positive smallest stable step [s]")
+        : 0;
     minDeltaTRatio_ = number("minDeltaTRatio", d.getOrDefault<double>("minDeltaTRatio", 1e-3), 0, 1,
                              "a fraction of the first stable step", true);
-    maxSpeed_ = d.found("maxSpeed") ? number("maxSpeed", d.get<double>("maxSpeed"), 0, 1e300, "a positive speed [m/s]")
-                                    : 0;
-    maxKineticEnergy_ = d.found("maxKineticEnergy") ? number("maxKineticEnergy", d.get<double>("maxKineticEnergy"), 0,
-                                                             1e300, "a positive energy [J]")
-                                                    : 0;
+    maxSpeed_ =
+        d.found("maxSpeed") ? number("maxSpeed", d.get<double>("maxSpeed"), 0, 1e300, "a positive speed [m/s]") : 0;
+    maxKineticEnergy_ = d.found("maxKineticEnergy")
+        ? number("maxKineticEnergy", d.get<double>("maxKineticEnergy"), 0, 1e300, "a positive energy [J]")
+        : 0;
     outputFormat_ = d.getWordOrDefault("outputFormat", {"foam", "hdf5", "both"}, "foam");
     if (stopAt_ == StopAt::writeNow) requestStop(true);
     if (stopAt_ == StopAt::noWriteNow) requestStop(false);
@@ -159,8 +173,8 @@ std::string Time::writeName(std::string* note) {
         throw RunError("time " + timeName(time_) + ": its folder name would overwrite time " + name +
                        " written before (the step is below the resolution of a double)");
     if (note && timePrecision_ != before)
-        *note = "Increased the timePrecision from " + std::to_string(before) + " to " +
-                std::to_string(timePrecision_) + " to tell time " + name + " from the last written time";
+        *note = "Increased the timePrecision from " + std::to_string(before) + " to " + std::to_string(timePrecision_) +
+            " to tell time " + name + " from the last written time";
     lastWriteName_ = name;
     return name;
 }
@@ -168,29 +182,27 @@ std::string Time::writeName(std::string* note) {
 void Time::checkSteps() const {
     const bool timed = writeControl_ == WriteControl::runTime || writeControl_ == WriteControl::adjustableRunTime;
     if (timed && (endTime_ - startTime_) / writeInterval_ > 1e7)
-        controlDict_.error("writeInterval", "writeInterval " + numberText(writeInterval_) + " s would write " +
-                                                numberText((endTime_ - startTime_) / writeInterval_) +
-                                                " time folders from " + startTimeName_ + " to endTime " +
-                                                numberText(endTime_) + " (at most 1e7)");
+        controlDict_.error("writeInterval",
+                           "writeInterval " + numberText(writeInterval_) + " s would write " +
+                               numberText((endTime_ - startTime_) / writeInterval_) + " time folders from " +
+                               startTimeName_ + " to endTime " + numberText(endTime_) + " (at most 1e7)");
     if (adjustTimeStep_ && maxDeltaT_ < minDeltaT())
-        controlDict_.error("maxDeltaT", "maxDeltaT " + numberText(maxDeltaT_) + " s is below minDeltaT " +
-                                            numberText(minDeltaT()) + " s (" +
-                                            (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
-                                            "): the run would take more than " +
-                                            numberText((endTime_ - startTime_) / maxDeltaT_) + " steps");
+        controlDict_.error(
+            "maxDeltaT",
+            "maxDeltaT " + numberText(maxDeltaT_) + " s is below minDeltaT " + numberText(minDeltaT()) + " s (" +
+                (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
+                "): the run would take more than " + numberText((endTime_ - startTime_) / maxDeltaT_) + " steps");
     if (!adjustTimeStep_ && deltaTRequested_ < minDeltaT())
-        controlDict_.error("deltaT", "the fixed step " + numberText(deltaTRequested_) + " s is below minDeltaT " +
-                                         numberText(minDeltaT()) + " s (" +
-                                         (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
-                                         "): the run would take more than " +
-                                         numberText((endTime_ - startTime_) / deltaTRequested_) + " steps");
+        controlDict_.error(
+            "deltaT",
+            "the fixed step " + numberText(deltaTRequested_) + " s is below minDeltaT " + numberText(minDeltaT()) +
+                " s (" + (minDeltaT_ > 0 ? "set in controlDict" : "its default, 1e-8 of the run's span") +
+                "): the run would take more than " + numberText((endTime_ - startTime_) / deltaTRequested_) + " steps");
 }
 
 double Time::slotTime(long k) const { return static_cast<double>(k) * writeInterval_; }
 
-double Time::minDeltaT() const {
-    return minDeltaT_ > 0 ? minDeltaT_ : 1e-8 * std::max(endTime_ - startTime_, 1e-300);
-}
+double Time::minDeltaT() const { return minDeltaT_ > 0 ? minDeltaT_ : 1e-8 * std::max(endTime_ - startTime_, 1e-300); }
 
 void Time::setRestart(double t, long index, double dt) {
     time_ = t;
@@ -241,20 +253,24 @@ void Time::increment() {
     ++index_;
     writeTime_ = false;
     switch (writeControl_) {
-    case WriteControl::timeStep:
-        writeTime_ = index_ % std::max(1L, std::lround(writeInterval_)) == 0;
-        break;
+    case WriteControl::timeStep: writeTime_ = index_ % std::max(1L, std::lround(writeInterval_)) == 0; break;
     case WriteControl::runTime:
     case WriteControl::adjustableRunTime: {
         const long slot = static_cast<long>(std::floor(time_ / writeInterval_ + 1e-6));
-        if (slot > lastWriteSlot_) { writeTime_ = true; lastWriteSlot_ = slot; }
+        if (slot > lastWriteSlot_) {
+            writeTime_ = true;
+            lastWriteSlot_ = slot;
+        }
         break;
     }
     case WriteControl::clockTime:
     case WriteControl::cpuTime: {
         const double e = writeControl_ == WriteControl::clockTime ? elapsedClock() : elapsedCpu();
         const long slot = static_cast<long>(std::floor(e / writeInterval_));
-        if (slot > lastWriteSlot_) { writeTime_ = true; lastWriteSlot_ = slot; }
+        if (slot > lastWriteSlot_) {
+            writeTime_ = true;
+            lastWriteSlot_ = slot;
+        }
         break;
     }
     }

@@ -116,10 +116,10 @@ private:
     double time_ = 0, startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaTRequested_ = 0;
     double maxCo_ = 0.3, maxDeltaT_ = 1e30, writeInterval_ = 1;
     double minDeltaT_ = 0, minDeltaTRatio_ = 1e-3, maxSpeed_ = 0, maxKineticEnergy_ = 0; ///< 0: the default
-    double target_ = 0;     ///< the write or end time this step ends on exactly, when landing_
+    double target_ = 0; ///< the write or end time this step ends on exactly, when landing_
     bool landing_ = false;
     bool targetIsEnd_ = false; ///< target_ is endTime (or the write time within round-off of it)
-    bool endLanded_ = false;   ///< a step landed on it
+    bool endLanded_ = false; ///< a step landed on it
     std::string lastWriteName_;
     long index_ = 0;
     std::string startTimeName_;

@@ -26,8 +26,9 @@ public:
     CloudInfo(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
         d.checkKeywords(commonKeywords());
-        open("cloudInfo", {"cloudInfo of cloud " + ctx.cloud->name(),
-                           "Time nParticles kineticEnergy elasticEnergy momentum_x momentum_y momentum_z maxSpeed"});
+        open("cloudInfo",
+             {"cloudInfo of cloud " + ctx.cloud->name(),
+              "Time nParticles kineticEnergy elasticEnergy momentum_x momentum_y momentum_z maxSpeed"});
     }
     void execute(double time) override {
         const auto& f = ctx_.cloud->fields();
@@ -38,8 +39,8 @@ public:
             mom += f.m[i] * f.v[i];
             vmax = std::max(vmax, mag(f.v[i]));
         }
-        out_ << time << ' ' << f.nSoil << ' ' << ke << ' ' << ctx_.cloud->elasticEnergy() << ' '
-             << mom.x << ' ' << mom.y << ' ' << mom.z << ' ' << vmax << '\n';
+        out_ << time << ' ' << f.nSoil << ' ' << ke << ' ' << ctx_.cloud->elasticEnergy() << ' ' << mom.x << ' '
+             << mom.y << ' ' << mom.z << ' ' << vmax << '\n';
         out_.flush();
     }
 };

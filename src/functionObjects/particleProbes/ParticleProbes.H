@@ -61,9 +61,13 @@ public:
         const double maxDistance = d.getOrDefault<double>("maxDistance", 3 * dx);
         if (!(maxDistance > 0)) d.error("maxDistance", "expected a positive distance [m]");
         const std::string limit = "maxDistance " + text(maxDistance) + " m" +
-                                  (d.found("maxDistance") ? "" : " (3 particle spacings of " + text(dx) + " m; the default)");
+            (d.found("maxDistance") ? "" : " (3 particle spacings of " + text(dx) + " m; the default)");
         const int dim = ctx.cloud->dim();
-        auto dist2 = [dim](const Vec3& a, const Vec3& b) { Vec3 r = a - b; if (dim == 2) r.z = 0; return mag2(r); };
+        auto dist2 = [dim](const Vec3& a, const Vec3& b) {
+            Vec3 r = a - b;
+            if (dim == 2) r.z = 0;
+            return mag2(r);
+        };
         for (std::size_t k = 0; k < locations.size(); ++k) {
             const Vec3& x = locations[k];
             std::size_t best = 0;
@@ -91,8 +95,9 @@ public:
                 std::string list;
                 for (const auto& v : valid) list += " " + v;
                 const std::string close = closestMatch(field, valid);
-                d.error("fields", "unknown field '" + field + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                                      ". Valid fields:" + list);
+                d.error("fields",
+                        "unknown field '" + field + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                            ". Valid fields:" + list);
             }
             files_.emplace_back(dir / field);
             paths_.push_back(dir / field);
@@ -113,7 +118,10 @@ public:
         for (std::size_t p = 0; p < index_.size(); ++p)
             if (index_[p] >= f.nSoil || f.origId[index_[p]] != id_[p]) { // the soil was reordered: find it again
                 for (std::size_t i = 0; i < f.nSoil; ++i)
-                    if (f.origId[i] == id_[p]) { index_[p] = i; break; }
+                    if (f.origId[i] == id_[p]) {
+                        index_[p] = i;
+                        break;
+                    }
             }
         for (std::size_t k = 0; k < fields_.size(); ++k) {
             auto& o = files_[k];
@@ -121,13 +129,20 @@ public:
             for (std::size_t i : index_) {
                 o << ' ';
                 const std::string& field = fields_[k];
-                if (field == "U") vec(o, f.v[i]);
-                else if (field == "displacement") vec(o, f.x[i] - f.x0[i]);
-                else if (field == "acceleration") vec(o, f.dvdt[i]);
-                else if (field == "rho") o << f.rho[i];
-                else if (field == "sigma") ten(o, f.sigma[i]);
-                else if (auto s = f.scalarState.find(field); s != f.scalarState.end()) o << s->second[i];
-                else ten(o, f.tensorState.at(field)[i]);
+                if (field == "U")
+                    vec(o, f.v[i]);
+                else if (field == "displacement")
+                    vec(o, f.x[i] - f.x0[i]);
+                else if (field == "acceleration")
+                    vec(o, f.dvdt[i]);
+                else if (field == "rho")
+                    o << f.rho[i];
+                else if (field == "sigma")
+                    ten(o, f.sigma[i]);
+                else if (auto s = f.scalarState.find(field); s != f.scalarState.end())
+                    o << s->second[i];
+                else
+                    ten(o, f.tensorState.at(field)[i]);
             }
             o << '\n';
             o.flush();

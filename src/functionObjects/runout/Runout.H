@@ -35,9 +35,9 @@ public:
         const Vec3 g = ctx.cloud->gravity();
         const Vec3 up0 = mag(g) > 0 ? -g : Vec3{0, 1, 0};
         up_ = unit(d, "up", d.getOrDefault<Vec3>("up", up0));
-        open("runout", {"runout of cloud " + ctx.cloud->name() + " along (" + str(axis_) + ") from (" +
-                            str(origin_) + ")",
-                        "Time front height"});
+        open("runout",
+             {"runout of cloud " + ctx.cloud->name() + " along (" + str(axis_) + ") from (" + str(origin_) + ")",
+              "Time front height"});
     }
     void execute(double time) override {
         const auto& f = ctx_.cloud->fields();

@@ -85,9 +85,15 @@ public:
             if (!(vaneD_ > 0 && vaneH_ > 0)) v.error("diameter", "expected a positive diameter and height [m]");
             cols += " Su";
         }
-        open("wallLoads", {"wallLoads on" + [&] { std::string s; for (int id : ids_) s += " " + c.geometry().wallNames[id]; return s; }() +
-                               " (force and torque from the soil, x multiplier " + num(multiplier_) + ")",
-                           cols});
+        open("wallLoads",
+             {"wallLoads on" +
+                  [&] {
+                      std::string s;
+                      for (int id : ids_) s += " " + c.geometry().wallNames[id];
+                      return s;
+                  }() +
+                  " (force and torque from the soil, x multiplier " + num(multiplier_) + ")",
+              cols});
     }
 
     void execute(double time) override {
@@ -100,8 +106,8 @@ public:
         }
         F = multiplier_ * F;
         T = multiplier_ * T;
-        out_ << time << ' ' << F.x << ' ' << F.y << ' ' << F.z << ' ' << T.x << ' ' << T.y << ' ' << T.z << ' '
-             << U.x << ' ' << U.y << ' ' << U.z;
+        out_ << time << ' ' << F.x << ' ' << F.y << ' ' << F.z << ' ' << T.x << ' ' << T.y << ' ' << T.z << ' ' << U.x
+             << ' ' << U.y << ' ' << U.z;
         if (area_ > 0) out_ << ' ' << dot(F, direction_) / area_;
         if (vaneD_ > 0) out_ << ' ' << vaneStrength(std::abs(dot(T, axis_)), vaneD_, vaneH_);
         out_ << '\n';
@@ -109,7 +115,11 @@ public:
     }
 
 private:
-    static std::string num(double v) { std::ostringstream s; s << v; return s.str(); }
+    static std::string num(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
     std::vector<int> ids_;
     std::vector<Vec3> start_;
     Vec3 origin_, direction_, axis_;

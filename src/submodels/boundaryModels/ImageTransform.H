@@ -16,7 +16,7 @@ namespace sgf {
 struct ImageTransform {
     Vec3 point, normal; ///< the plane the sources are selected by (unit normal, into the soil)
     bool reflect = true;
-    Vec3 shift;         ///< for a translation: added to the position
+    Vec3 shift; ///< for a translation: added to the position
     /// Sources on the plane itself are not selected (0 < d): the upper face of a periodic pair,
     /// so that the copy the lower face makes of a particle on it (at d = 0 of the upper face)
     /// is not copied back onto the particle.

@@ -64,14 +64,10 @@ protected:
 inline SymmTensor jaumannIncrement(const SymmTensor& s, const Vec3& w, double dt) {
     const double wyz = w.x, wxz = w.y, wxy = w.z;
     // A = W.sigma with W = [[0,wxy,wxz],[-wxy,0,wyz],[-wxz,-wyz,0]]; increment = A + A^T
-    const double a00 = wxy * s.xy + wxz * s.xz, a01 = wxy * s.yy + wxz * s.yz,
-                 a02 = wxy * s.yz + wxz * s.zz;
-    const double a10 = -wxy * s.xx + wyz * s.xz, a11 = -wxy * s.xy + wyz * s.yz,
-                 a12 = -wxy * s.xz + wyz * s.zz;
-    const double a20 = -wxz * s.xx - wyz * s.xy, a21 = -wxz * s.xy - wyz * s.yy,
-                 a22 = -wxz * s.xz - wyz * s.yz;
-    return {dt * 2 * a00, dt * (a01 + a10), dt * (a02 + a20),
-            dt * 2 * a11, dt * (a12 + a21), dt * 2 * a22};
+    const double a00 = wxy * s.xy + wxz * s.xz, a01 = wxy * s.yy + wxz * s.yz, a02 = wxy * s.yz + wxz * s.zz;
+    const double a10 = -wxy * s.xx + wyz * s.xz, a11 = -wxy * s.xy + wyz * s.yz, a12 = -wxy * s.xz + wyz * s.zz;
+    const double a20 = -wxz * s.xx - wyz * s.xy, a21 = -wxz * s.xy - wyz * s.yy, a22 = -wxz * s.xz - wyz * s.yz;
+    return {dt * 2 * a00, dt * (a01 + a10), dt * (a02 + a20), dt * 2 * a11, dt * (a12 + a21), dt * 2 * a22};
 }
 
 } // namespace sgf

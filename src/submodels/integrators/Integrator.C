@@ -2,8 +2,6 @@
 
 namespace sgf {
 
-std::unique_ptr<Integrator> Integrator::New(const Dictionary& d) {
-    return Registry::lookup(d, "integrator")(d);
-}
+std::unique_ptr<Integrator> Integrator::New(const Dictionary& d) { return Registry::lookup(d, "integrator")(d); }
 
 } // namespace sgf

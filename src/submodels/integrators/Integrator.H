@@ -36,10 +36,10 @@ namespace sgf {
 class IntegrableSystem {
 public:
     virtual ~IntegrableSystem() = default;
-    virtual void computeRates() = 0;          ///< a, drho/dt, strain rate, spin at the current state
-    virtual void kick(double dt) = 0;         ///< v += a dt; rho += drho/dt dt
+    virtual void computeRates() = 0; ///< a, drho/dt, strain rate, spin at the current state
+    virtual void kick(double dt) = 0; ///< v += a dt; rho += drho/dt dt
     virtual void updateStress(double dt) = 0; ///< constitutive update over dt with current rates
-    virtual void drift(double dt) = 0;        ///< x += v dt (soil and moving walls)
+    virtual void drift(double dt) = 0; ///< x += v dt (soil and moving walls)
     /// kick(dtKick), updateStress(dtKick), drift(dtDrift) in one go: a system may do the three in
     /// one pass over its particles (one parallel region instead of three; the same result)
     virtual void kickStressDrift(double dtKick, double dtDrift) {
@@ -47,15 +47,18 @@ public:
         updateStress(dtKick);
         drift(dtDrift);
     }
-    virtual void saveState() = 0;             ///< remember v, rho, sigma, model state
-    virtual void restoreState() = 0;          ///< back to the saved v, rho, sigma, model state (not x)
+    virtual void saveState() = 0; ///< remember v, rho, sigma, model state
+    virtual void restoreState() = 0; ///< back to the saved v, rho, sigma, model state (not x)
     /// Keep the current stress as the half-step stress of Eq. 3-59d (before restoreState).
     virtual void keepMidpointStress() {}
     /// Constitutive update over dt with the rotation split off (Eq. 3-58, 3-59d): the model
     /// sees the strain rate only, then dt (W sigma - sigma W) is added with the current spin and
     /// the stress before the update, or the kept half-step stress when `midpoint`. Systems
     /// without the split fall back to updateStress.
-    virtual void updateStressSplit(double dt, bool midpoint) { (void)midpoint; updateStress(dt); }
+    virtual void updateStressSplit(double dt, bool midpoint) {
+        (void)midpoint;
+        updateStress(dt);
+    }
     /// Rates at the state predicted dt ahead with the last rates (v, rho, sigma advanced, model
     /// state and positions unchanged), leaving the state itself as it was. Systems that can,
     /// fold the prediction into the evaluation; this default goes through the state.

@@ -13,7 +13,10 @@ const KernelTable& Kernel::table() const {
     if (table_.F.empty()) {
         // F(r) = (dW/dr)/r; at r = 0 its limit, taken at a thousandth of the first sample
         const double r0 = 1e-3 * std::sqrt(cutoff() * cutoff() / kTableSize);
-        table_ = tabulate([&](double r) { r = r > 0 ? r : r0; return dWdr(r) / r; });
+        table_ = tabulate([&](double r) {
+            r = r > 0 ? r : r0;
+            return dWdr(r) / r;
+        });
     }
     return table_;
 }

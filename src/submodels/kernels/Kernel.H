@@ -69,8 +69,7 @@ private:
 };
 
 /// Shared implementation; Derived provides inline w(q) and dwdq(q) (unnormalised) and norm().
-template <class Derived>
-class KernelBase : public Kernel {
+template <class Derived> class KernelBase : public Kernel {
 public:
     using Kernel::Kernel;
     double W(double r) const override { return self().norm() * self().w(r / h_); }

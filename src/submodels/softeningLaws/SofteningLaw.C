@@ -2,8 +2,6 @@
 
 namespace sgf {
 
-std::unique_ptr<SofteningLaw> SofteningLaw::New(const Dictionary& d) {
-    return Registry::lookup(d, "softening")(d);
-}
+std::unique_ptr<SofteningLaw> SofteningLaw::New(const Dictionary& d) { return Registry::lookup(d, "softening")(d); }
 
 } // namespace sgf

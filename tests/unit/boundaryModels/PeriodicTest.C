@@ -25,7 +25,8 @@ std::string props(const std::string& boundaries) {
         artificialViscosity { type none; }
         materials { solid { type linearElastic; rho 1000; E 1e6; nu 0.3; } }
         gravity (0 0 0);
-        boundaries { )" + boundaries + " }\n";
+        boundaries { )" +
+        boundaries + " }\n";
 }
 } // namespace
 
@@ -37,7 +38,8 @@ TEST(Periodic, StandingShearWaveHasTheContinuumPeriod) {
     const double k = 2 * kPi / P;
     Box box = makeBox(dx, nx, ny, [&](const Vec3& x) { return Vec3{0, V * std::sin(k * x.x), 0}; });
     const std::string b = "sx { type periodic; point (0 0 0); normal (1 0 0); period 0.2; }"
-                          "sy { type periodic; point (0 0 0); normal (0 1 0); period " + std::to_string(8 * dx) + "; }";
+                          "sy { type periodic; point (0 0 0); normal (0 1 0); period " +
+        std::to_string(8 * dx) + "; }";
     SphCloud cloud("soil", Dictionary::fromString(props(b)), box.geom, box.soil, nullptr);
     const double G = 1e6 / 2.6, Vs = std::sqrt(G / 1000), T = P / Vs;
     auto mode = [&] { // projection of v_y on sin(kx)
@@ -45,7 +47,8 @@ TEST(Periodic, StandingShearWaveHasTheContinuumPeriod) {
         const auto& f = cloud.fields();
         for (std::size_t i = 0; i < f.nSoil; ++i) {
             const double s = std::sin(k * f.x[i].x);
-            a += f.v[i].y * s; n += s * s;
+            a += f.v[i].y * s;
+            n += s * s;
         }
         return a / n;
     };
@@ -77,34 +80,41 @@ TEST(Periodic, TranslatingCloudWrapsWithContinuousDisplacement) {
     const double dx = 0.01, U = 1.0;
     const int nx = 10, ny = 8;
     Box box = makeBox(dx, nx, ny, [&](const Vec3&) { return Vec3{U, 0, 0}; });
-    box.soil.symmTensorFields = {{"sigma", std::vector<SymmTensor>(box.soil.size(), SymmTensor{-1e3, 0, 0, -1e3, 0, -1e3})}};
-    SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }"
-                                                        "sy { type periodic; point (0 0 0); normal (0 1 0); period 0.08; }")),
+    box.soil.symmTensorFields = {
+        {"sigma", std::vector<SymmTensor>(box.soil.size(), SymmTensor{-1e3, 0, 0, -1e3, 0, -1e3})}};
+    SphCloud cloud("soil",
+                   Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }"
+                                                "sy { type periodic; point (0 0 0); normal (0 1 0); period 0.08; }")),
                    box.geom, box.soil, nullptr);
     std::string lim;
     cloud.computeRates();
     const double dt = 0.5 * cloud.stableDeltaT(0.3, lim);
     double t = 0;
-    while (t < 0.25) { cloud.evolve(dt); t += dt; } // two and a half periods
+    while (t < 0.25) {
+        cloud.evolve(dt);
+        t += dt;
+    } // two and a half periods
     const auto& f = cloud.fields();
     const double reach = 2 * 1.2 * dx * 1.25;
     double dispErr = 0, vErr = 0, xMin = 1, xMax = -1;
     for (std::size_t i = 0; i < f.nSoil; ++i) {
         dispErr = std::max(dispErr, std::abs((f.x[i].x - f.x0[i].x) - U * t));
         vErr = std::max(vErr, std::abs(f.v[i].x - U) + std::abs(f.v[i].y));
-        xMin = std::min(xMin, f.x[i].x); xMax = std::max(xMax, f.x[i].x);
+        xMin = std::min(xMin, f.x[i].x);
+        xMax = std::max(xMax, f.x[i].x);
     }
     EXPECT_LT(dispErr, 1e-9);
-    EXPECT_LT(vErr, 1e-6);             // no force at the faces: the lattice is seamless
-    EXPECT_GT(xMin, -0.5 * reach);     // put back into the box (up to half a skin between rebuilds)
+    EXPECT_LT(vErr, 1e-6); // no force at the faces: the lattice is seamless
+    EXPECT_GT(xMin, -0.5 * reach); // put back into the box (up to half a skin between rebuilds)
     EXPECT_LT(xMax, 0.1 + 0.5 * reach);
 }
 
 TEST(Periodic, PeriodShorterThanTheKernelReachIsAnError) {
     Box box = makeBox(0.01, 4, 4, [](const Vec3&) { return Vec3{}; });
     try {
-        SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.04; }")),
-                       box.geom, box.soil, nullptr);
+        SphCloud cloud(
+            "soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.04; }")),
+            box.geom, box.soil, nullptr);
         FAIL() << "no error";
     } catch (const InputError& e) {
         const std::string m = e.what();
@@ -119,7 +129,8 @@ TEST(Periodic, ParticleOnTheFaceIsNotCopiedBackOntoItself) {
     const double dx = 0.01;
     Box box = makeBox(dx, 10, 4, [](const Vec3&) { return Vec3{}; });
     for (auto& x : box.soil.positions) x.x -= 0.5 * dx;
-    SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }")),
+    SphCloud cloud("soil",
+                   Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }")),
                    box.geom, box.soil, nullptr);
     cloud.computeRates();
     const auto& f = cloud.fields();
@@ -134,8 +145,9 @@ TEST(Periodic, ParticleOnTheFaceIsNotCopiedBackOntoItself) {
 TEST(Periodic, SoilWiderThanThePeriodIsAnError) {
     Box box = makeBox(0.01, 10, 4, [](const Vec3&) { return Vec3{}; });
     try {
-        SphCloud cloud("soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.08; }")),
-                       box.geom, box.soil, nullptr);
+        SphCloud cloud(
+            "soil", Dictionary::fromString(props("sx { type periodic; point (0 0 0); normal (1 0 0); period 0.08; }")),
+            box.geom, box.soil, nullptr);
         FAIL() << "no error";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("more than the period"), std::string::npos) << e.what();

@@ -21,7 +21,10 @@ TEST(RepulsiveBoundary, LennardJonesForm) {
 TEST(RepulsiveBoundary, StopsAParticleThrownAtTheWall) {
     const double dx = 0.01;
     CloudGeometry g;
-    g.dim = 2; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"floor"};
+    g.dim = 2;
+    g.spacing = dx;
+    g.materialNames = {"m"};
+    g.wallNames = {"floor"};
     CloudData soil;
     soil.name = "soil";
     soil.positions = {{0, 0.5 * dx, 0}};
@@ -61,8 +64,12 @@ TEST(GhostParticles, ZhuVelocityAndMirroredStress) {
     EXPECT_NEAR(freeSlip.y, 0.5, 1e-15);
     // the mirror flips the normal-tangential shear and keeps the normal stresses
     const SymmTensor s(-10, 3, 1, -20, 2, -15), m = mirror(s, n);
-    EXPECT_DOUBLE_EQ(m.xx, -10); EXPECT_DOUBLE_EQ(m.yy, -20); EXPECT_DOUBLE_EQ(m.zz, -15);
-    EXPECT_DOUBLE_EQ(m.xy, -3); EXPECT_DOUBLE_EQ(m.yz, -2); EXPECT_DOUBLE_EQ(m.xz, 1);
+    EXPECT_DOUBLE_EQ(m.xx, -10);
+    EXPECT_DOUBLE_EQ(m.yy, -20);
+    EXPECT_DOUBLE_EQ(m.zz, -15);
+    EXPECT_DOUBLE_EQ(m.xy, -3);
+    EXPECT_DOUBLE_EQ(m.yz, -2);
+    EXPECT_DOUBLE_EQ(m.xz, 1);
 }
 
 TEST(GhostParticles, WarnsOfNoSlipGhostsBelowBetaMaxOneAndAHalf) {

@@ -15,7 +15,10 @@ namespace {
 
 SphCloud block(const std::string& floorModel, double p, int nx, int ny, double dx, const std::string& extra = "") {
     CloudGeometry g;
-    g.dim = 2; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"floor"};
+    g.dim = 2;
+    g.spacing = dx;
+    g.materialNames = {"m"};
+    g.wallNames = {"floor"};
     CloudData soil;
     soil.name = "soil";
     std::vector<double> m, rho;
@@ -23,7 +26,10 @@ SphCloud block(const std::string& floorModel, double p, int nx, int ny, double d
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             soil.positions.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0});
-            m.push_back(1000 * dx * dx); rho.push_back(1000); mat.push_back(0); ids.push_back(j * nx + i);
+            m.push_back(1000 * dx * dx);
+            rho.push_back(1000);
+            mat.push_back(0);
+            ids.push_back(j * nx + i);
         }
     soil.scalarFields = {{"mass", m}, {"rho", rho}};
     soil.labelFields = {{"material", mat}, {"origId", ids}};
@@ -41,7 +47,8 @@ SphCloud block(const std::string& floorModel, double p, int nx, int ny, double d
     const auto props = Dictionary::fromString(
         "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
         "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
-        "boundaries { floor { " + floorModel + " } }\n" + extra);
+        "boundaries { floor { " +
+        floorModel + " } }\n" + extra);
     return SphCloud("soil", props, g, soil, &walls);
 }
 
@@ -112,7 +119,9 @@ TEST(SurfaceLoad, PressureOnTheTopRowPushesDownWithPTimesTheWidth) {
     // 10 x 4 particles, no stress: the rates are the load alone
     const double dx = 0.01, p = 2e3;
     CloudGeometry g;
-    g.dim = 2; g.spacing = dx; g.materialNames = {"m"};
+    g.dim = 2;
+    g.spacing = dx;
+    g.materialNames = {"m"};
     CloudData soil;
     soil.name = "soil";
     std::vector<double> m, rho;
@@ -120,7 +129,10 @@ TEST(SurfaceLoad, PressureOnTheTopRowPushesDownWithPTimesTheWidth) {
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 10; ++i) {
             soil.positions.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0});
-            m.push_back(1000 * dx * dx); rho.push_back(1000); mat.push_back(0); ids.push_back(j * 10 + i);
+            m.push_back(1000 * dx * dx);
+            rho.push_back(1000);
+            mat.push_back(0);
+            ids.push_back(j * 10 + i);
         }
     soil.scalarFields = {{"mass", m}, {"rho", rho}};
     soil.labelFields = {{"material", mat}, {"origId", ids}};

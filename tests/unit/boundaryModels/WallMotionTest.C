@@ -9,7 +9,8 @@
 using namespace sgf;
 
 TEST(WallMotion, VelocityTableInterpolatesAndHolds) {
-    const auto d = Dictionary::fromString("type ghostParticles; velocity table ((0 (0 0 0)) (0.1 (0 -0.02 0)) (1 (0.01 -0.02 0)));");
+    const auto d = Dictionary::fromString(
+        "type ghostParticles; velocity table ((0 (0 0 0)) (0.1 (0 -0.02 0)) (1 (0.01 -0.02 0)));");
     const GhostParticles g(d, "footing", 0.01);
     EXPECT_TRUE(g.timeDependent());
     EXPECT_DOUBLE_EQ(g.velocityAt(-1).y, 0.0);
@@ -22,9 +23,9 @@ TEST(WallMotion, VelocityTableInterpolatesAndHolds) {
 }
 
 TEST(WallMotion, BadTablesNameTheKeyword) {
-    for (const char* bad : {"velocity table ((0 (0 0 0)) (0 (1 0 0)));",     // times do not rise
-                            "velocity table ((0 (0 0)) (1 (1 0 0)));",        // a 2-vector
-                            "velocity table ();",                             // empty
+    for (const char* bad : {"velocity table ((0 (0 0 0)) (0 (1 0 0)));", // times do not rise
+                            "velocity table ((0 (0 0)) (1 (1 0 0)));", // a 2-vector
+                            "velocity table ();", // empty
                             "velocity table ((0 (0 0 0)) 3);"}) {
         try {
             GhostParticles g(Dictionary::fromString(std::string("type ghostParticles; ") + bad), "w", 0.01);
@@ -39,7 +40,10 @@ TEST(WallMotion, BadTablesNameTheKeyword) {
 TEST(WallMotion, WallTravelsTheIntegralOfItsHistory) {
     const double dx = 0.01;
     CloudGeometry g;
-    g.dim = 2; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"piston"};
+    g.dim = 2;
+    g.spacing = dx;
+    g.materialNames = {"m"};
+    g.wallNames = {"piston"};
     CloudData soil;
     soil.name = "soil";
     soil.positions = {{0, 1.0, 0}}; // far from the wall
@@ -71,7 +75,10 @@ TEST(WallMotion, RotatingWallStaysOnItsCircle) {
     // a blade of two particles rotating at 2 rad/s about the z axis through (0.1 0 0)
     const double dx = 0.01, omega = 2.0;
     CloudGeometry g;
-    g.dim = 3; g.spacing = dx; g.materialNames = {"m"}; g.wallNames = {"blade"};
+    g.dim = 3;
+    g.spacing = dx;
+    g.materialNames = {"m"};
+    g.wallNames = {"blade"};
     CloudData soil;
     soil.name = "soil";
     soil.positions = {{1.0, 1.0, 1.0}}; // far away
@@ -105,7 +112,10 @@ TEST(WallMotion, RotatingWallStaysOnItsCircle) {
 
 TEST(WallMotion, RegionWallsNeedNoSlipAndBetaOne) {
     CloudGeometry g;
-    g.dim = 2; g.spacing = 0.01; g.materialNames = {"m"}; g.wallNames = {"box"};
+    g.dim = 2;
+    g.spacing = 0.01;
+    g.materialNames = {"m"};
+    g.wallNames = {"box"};
     CloudData soil;
     soil.name = "soil";
     soil.positions = {{0, 0.5, 0}};
@@ -125,16 +135,14 @@ TEST(WallMotion, RegionWallsNeedNoSlipAndBetaOne) {
     try {
         SphCloud cloud("soil", props, g, soil, &walls);
         ADD_FAILURE() << "a region wall with betaMax 1.5 was accepted";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("betaMax 1"), std::string::npos) << e.what();
-    }
+    } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("betaMax 1"), std::string::npos) << e.what(); }
 }
 
 TEST(WallMotion, RotationRampsUpOverRampTime) {
-    const GhostParticles g(Dictionary::fromString(
-                               "type ghostParticles; slip noSlip; betaMax 1; "
+    const GhostParticles g(
+        Dictionary::fromString("type ghostParticles; slip noSlip; betaMax 1; "
                                "rotation { origin (0 0 0); axis (0 0 1); omega 0.4; rampTime 0.5; }"),
-                           "blade", 0.01);
+        "blade", 0.01);
     EXPECT_TRUE(g.rampsRotation());
     EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.0).z, 0.0);
     EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.25).z, 0.2);

@@ -47,7 +47,10 @@ double peakPosition(const SphCloud& c, int rows, double xMin) {
     double vbest = -1;
     for (std::size_t i = 0; i < nx; ++i) {
         const std::size_t k = row * nx + i;
-        if (f.x[k].x > xMin && f.v[k].x > vbest) { vbest = f.v[k].x; best = k; }
+        if (f.x[k].x > xMin && f.v[k].x > vbest) {
+            vbest = f.v[k].x;
+            best = k;
+        }
     }
     const double a = f.v[best - 1].x, b = f.v[best].x, cc = f.v[best + 1].x;
     const double dx = f.x[best + 1].x - f.x[best].x;
@@ -69,7 +72,8 @@ TEST(ElasticWave, PWaveSpeedWithinTwoPercent) {
         boundaries
         {
             bottom { type symmetryPlane; point (0 0 0); normal (0 1 0); }
-            top    { type symmetryPlane; point (0 )" + std::to_string(H) + R"( 0); normal (0 -1 0); }
+            top    { type symmetryPlane; point (0 )" +
+        std::to_string(H) + R"( 0); normal (0 -1 0); }
         }
     )";
     SphCloud cloud("soil", Dictionary::fromString(props), bar.geom, bar.soil, nullptr);
@@ -83,7 +87,11 @@ TEST(ElasticWave, PWaveSpeedWithinTwoPercent) {
     while (t < tB) {
         cloud.evolve(dt);
         t += dt;
-        if (!haveA && t >= tA) { x1 = peakPosition(cloud, rows, 0.16); t1 = t; haveA = true; }
+        if (!haveA && t >= tA) {
+            x1 = peakPosition(cloud, rows, 0.16);
+            t1 = t;
+            haveA = true;
+        }
     }
     const double x2 = peakPosition(cloud, rows, 0.16);
     const double speed = (x2 - x1) / (t - t1);

@@ -16,7 +16,9 @@ SphCloud patch(int dim, bool correct) {
     const double dx = 0.01;
     const int n = 8;
     CloudGeometry g;
-    g.dim = dim; g.spacing = dx; g.materialNames = {"m"};
+    g.dim = dim;
+    g.spacing = dx;
+    g.materialNames = {"m"};
     CloudData soil;
     soil.name = "soil";
     std::vector<double> m, rho;
@@ -27,7 +29,9 @@ SphCloud patch(int dim, bool correct) {
             for (int i = 0; i < n; ++i) {
                 const Vec3 x{(i + 0.5) * dx, (j + 0.5) * dx, dim == 3 ? (k + 0.5) * dx : 0.0};
                 soil.positions.push_back(x);
-                m.push_back(1000 * std::pow(dx, dim)); rho.push_back(1000); mat.push_back(0);
+                m.push_back(1000 * std::pow(dx, dim));
+                rho.push_back(1000);
+                mat.push_back(0);
                 ids.push_back(static_cast<long>(ids.size()));
                 // v = A x, A = [[1 2 0.5] [-1 3 0] [0.3 0 -2]] (1/s), in-plane part only in 2-D
                 U.push_back({x.x + 2 * x.y + (dim == 3 ? 0.5 * x.z : 0.0), -x.x + 3 * x.y,
@@ -39,7 +43,8 @@ SphCloud patch(int dim, bool correct) {
     const auto props = Dictionary::fromString(
         std::string("kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
                     "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
-                    "kernelGradientCorrection ") + (correct ? "yes;" : "no;"));
+                    "kernelGradientCorrection ") +
+        (correct ? "yes;" : "no;"));
     return SphCloud("soil", props, g, soil, nullptr);
 }
 
@@ -55,8 +60,7 @@ double worstError(int dim, bool correct) {
     for (std::size_t i = 0; i < f.nSoil; ++i) {
         const SymmTensor& e = f.strainRate[i];
         worst = std::max({worst, std::abs(e.xx - d.xx), std::abs(e.xy - d.xy), std::abs(e.yy - d.yy),
-                          std::abs(e.xz - d.xz), std::abs(e.yz - d.yz), std::abs(e.zz - d.zz),
-                          mag(f.spin[i] - w)});
+                          std::abs(e.xz - d.xz), std::abs(e.yz - d.yz), std::abs(e.zz - d.zz), mag(f.spin[i] - w)});
     }
     return worst;
 }
@@ -81,7 +85,10 @@ namespace {
 /// outer fibres of a beam. Over the middle rows (away from the loaded ends): the worst relative
 /// error of dv_y/dt against k/rho, at any particle, in the interior columns, and of a row's sum
 /// (the force on a cross-section, which is what bends a beam); and the total force on the strip.
-struct StripResult { double worst = 0, worstInterior = 0, worstRow = 0; Vec3 total; };
+struct StripResult {
+    double worst = 0, worstInterior = 0, worstRow = 0;
+    Vec3 total;
+};
 StripResult strip(const std::string& correction, int dim = 2) {
     const double dx = 0.01, rho = 1000, k = 1e5;
     const int nx = 10, nz = dim == 3 ? 6 : 1;
@@ -91,7 +98,10 @@ StripResult strip(const std::string& correction, int dim = 2) {
         const std::vector<Vec3> plane = sd.positions;
         sd.positions.clear();
         for (int l = 0; l < nz; ++l)
-            for (Vec3 x : plane) { x.z = (l + 0.5) * dx; sd.positions.push_back(x); }
+            for (Vec3 x : plane) {
+                x.z = (l + 0.5) * dx;
+                sd.positions.push_back(x);
+            }
         const std::size_t n = sd.positions.size();
         lat.geom.dim = 3;
         std::vector<long> ids(n);

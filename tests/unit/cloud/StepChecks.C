@@ -23,8 +23,12 @@ const std::string steady = "velocity (0 0.3 0);"; // (not time-dependent: moved 
 /// A sheared elastic block over a ghost floor that rises.
 SphCloud shearedBlockOnAPiston(const std::string& extra, const std::string& motion) {
     const double dx = 0.01;
-    auto lat = test::lattice2D(20, 10, dx, 1000.0, [](const Vec3& x) { return Vec3{20.0 * (x.y - 0.05), 0, 0}; },
-                               Vec3{0, dx, 0});
+    auto lat = test::lattice2D(
+        20, 10, dx, 1000.0,
+        [](const Vec3& x) {
+            return Vec3{20.0 * (x.y - 0.05), 0, 0};
+        },
+        Vec3{0, dx, 0});
     lat.geom.wallNames = {"piston"};
     CloudData walls;
     walls.name = "walls";
@@ -34,13 +38,16 @@ SphCloud shearedBlockOnAPiston(const std::string& extra, const std::string& moti
     for (int layer = 0; layer < 3; ++layer)
         for (int i = -3; i < 23; ++i) {
             walls.positions.push_back({(i + 0.5) * dx, (0.5 - layer) * dx, 0});
-            id.push_back(0); m.push_back(1000 * dx * dx); d.push_back((layer + 0.5) * dx); n.push_back({0, 1, 0});
+            id.push_back(0);
+            m.push_back(1000 * dx * dx);
+            d.push_back((layer + 0.5) * dx);
+            n.push_back({0, 1, 0});
         }
     walls.labelFields = {{"wallId", id}};
     walls.scalarFields = {{"mass", m}, {"wallDistance", d}};
     walls.vectorFields = {{"wallNormal", n}};
-    const auto props = Dictionary::fromString(test::elasticProps(
-        "boundaries { piston { type ghostParticles; " + motion + " } }\n" + extra));
+    const auto props = Dictionary::fromString(
+        test::elasticProps("boundaries { piston { type ghostParticles; " + motion + " } }\n" + extra));
     return SphCloud("soil", props, lat.geom, lat.soil, &walls);
 }
 
@@ -93,7 +100,8 @@ TEST(RangeClaims, EveryParticleOnceWhoeverTakesIt) {
                 for (long i = b; i < e; ++i) hits[i].fetch_add(1);
             });
             EXPECT_EQ(total, 5000);
-            for (long i = 0; i < 5000; ++i) ASSERT_EQ(hits[i].load(), 1) << "particle " << i << ", " << threads << " threads";
+            for (long i = 0; i < 5000; ++i)
+                ASSERT_EQ(hits[i].load(), 1) << "particle " << i << ", " << threads << " threads";
         }
     }
 }

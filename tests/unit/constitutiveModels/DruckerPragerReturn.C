@@ -90,9 +90,7 @@ TEST(DruckerPragerReturn, BadInputNamesKeyword) {
     try {
         DruckerPrager m(Dictionary::fromString("type druckerPrager; rho 2000; E 1e6; nu 0.3; phi 30; phii 3;"), 2);
         FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("phii"), std::string::npos) << e.what();
-    }
+    } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("phii"), std::string::npos) << e.what(); }
     try {
         DruckerPrager m(Dictionary::fromString("type druckerPrager; rho 2000; E 1e6; phi 30;"), 2);
         FAIL();

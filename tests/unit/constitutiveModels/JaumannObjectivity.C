@@ -16,7 +16,7 @@ TEST(JaumannObjectivity, RigidRotationRotatesStress) {
     f.sigma[0] = s0;
     const double Omega = 2.0; // rad/s about z: v = Omega x (-y, x); L = [[0,-W],[W,0]]
     f.spin[0] = {0, 0, 0.5 * (-Omega - Omega)}; // w_xy = (L_xy - L_yx)/2
-    const double T = M_PI / (2 * Omega);        // a quarter turn
+    const double T = M_PI / (2 * Omega); // a quarter turn
     const int n = 20000;
     const std::vector<int> members{0};
     for (int k = 0; k < n; ++k) model.correctStress(f, members, T / n);

@@ -10,9 +10,7 @@
 using namespace sgf;
 
 namespace {
-std::unique_ptr<SofteningLaw> law(const std::string& text) {
-    return SofteningLaw::New(Dictionary::fromString(text));
-}
+std::unique_ptr<SofteningLaw> law(const std::string& text) { return SofteningLaw::New(Dictionary::fromString(text)); }
 double yieldF(const SymmTensor& s, const DruckerPragerConstants& dp, double c) {
     const SymmTensor d = dev(s);
     return std::sqrt(0.5 * ddot(d, d)) + dp.alpha * s.tr() - dp.kappa * c;
@@ -29,11 +27,11 @@ TEST(SofteningLaws, PeakFloorAndSlopeAgreeWithTheirFormulas) {
     auto lin = law(kLaws[0]);
     EXPECT_DOUBLE_EQ(lin->c(0), 69e3);
     EXPECT_DOUBLE_EQ(lin->c(0.002), 69e3 - 2e4);
-    EXPECT_DOUBLE_EQ(lin->c(1.0), 15e3);          // floor
+    EXPECT_DOUBLE_EQ(lin->c(1.0), 15e3); // floor
     EXPECT_DOUBLE_EQ(lin->Hp(0.001), -1e7);
     EXPECT_DOUBLE_EQ(lin->Hp(1.0), 0.0);
     auto hyp = law(kLaws[1]);
-    EXPECT_NEAR(hyp->Hp(0), -1.0 / 1.2e-4, 1e-6);   // initial slope -1/k1 (docs/theory.md Eq. 5.2: -8.3 kPa)
+    EXPECT_NEAR(hyp->Hp(0), -1.0 / 1.2e-4, 1e-6); // initial slope -1/k1 (docs/theory.md Eq. 5.2: -8.3 kPa)
     EXPECT_NEAR(hyp->c(0.1), 2.68e3 - 0.1 / (1.2e-4 + 3.9e-4 * 0.1), 1e-9);
     auto tab = law(kLaws[3]);
     EXPECT_DOUBLE_EQ(tab->c(0.001), 0.5 * (69e3 + 40e3));
@@ -55,9 +53,7 @@ TEST(SofteningLaws, BadInputNamesTheKeyword) {
         try {
             law(text);
             ADD_FAILURE() << "expected an error for: " << text;
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
+        } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what(); }
     };
     expectError("type linear; cPeak 10e3; Hp 5e6;", "Hp");
     expectError("type linear; cPeak 10e3; Hp -5e6; cResidual 20e3;", "cResidual");
@@ -111,15 +107,13 @@ TEST(DruckerPragerSoftening, SteepSofteningStillConverges) {
 }
 
 TEST(DruckerPragerSoftening, MaterialDictionaryTakesALawOrACohesionNotBoth) {
-    const auto ok = Dictionary::fromString(
-        "type druckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; matching shear;"
-        "softening { type linear; cPeak 69e3; Hp -1e7; cResidual 15e3; }");
+    const auto ok = Dictionary::fromString("type druckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; matching shear;"
+                                           "softening { type linear; cPeak 69e3; Hp -1e7; cResidual 15e3; }");
     DruckerPrager m(ok, 2);
     ASSERT_NE(m.softening(), nullptr);
     EXPECT_DOUBLE_EQ(m.cohesion(), 69e3);
-    const auto both = Dictionary::fromString(
-        "type druckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3;"
-        "softening { type linear; cPeak 69e3; Hp -1e7; }");
+    const auto both = Dictionary::fromString("type druckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3;"
+                                             "softening { type linear; cPeak 69e3; Hp -1e7; }");
     try {
         DruckerPrager bad(both, 2);
         FAIL() << "expected an error";

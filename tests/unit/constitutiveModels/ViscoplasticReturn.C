@@ -69,13 +69,15 @@ TEST(ViscoplasticReturn, FasterLoadingMobilisesMoreStrength) {
 
 TEST(ViscoplasticReturn, MaterialNeedsTheViscosityConstants) {
     try {
-        ViscoplasticDruckerPrager m(Dictionary::fromString(
-            "type viscoplasticDruckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3; gamma1 100; gamma2 0;"), 2);
+        ViscoplasticDruckerPrager m(
+            Dictionary::fromString(
+                "type viscoplasticDruckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3; gamma1 100; gamma2 0;"),
+            2);
         FAIL() << "expected an error";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("gamma2"), std::string::npos) << e.what();
-    }
-    ViscoplasticDruckerPrager ok(Dictionary::fromString(
-        "type viscoplasticDruckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3; gamma1 100; gamma2 0.07;"), 2);
+    } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("gamma2"), std::string::npos) << e.what(); }
+    ViscoplasticDruckerPrager ok(
+        Dictionary::fromString(
+            "type viscoplasticDruckerPrager; rho 1800; K 5e6; nu 0.45; phi 0; c 10e3; gamma1 100; gamma2 0.07;"),
+        2);
     EXPECT_DOUBLE_EQ(ok.gamma1(), 100.0);
 }

@@ -28,9 +28,7 @@ std::string build(const std::string& functions) {
     std::string msg;
     try {
         FunctionObjectList list(d.findDict("functions"), FunctionObjectContext{dir, "0", &cloud});
-    } catch (const InputError& e) {
-        msg = e.what();
-    }
+    } catch (const InputError& e) { msg = e.what(); }
     std::error_code ec;
     fs::remove_all(dir, ec);
     return msg;
@@ -40,20 +38,23 @@ std::string build(const std::string& functions) {
 
 TEST(ParticleProbes, LocationsNearTheSoil) {
     // inside, on the surface, and 2.5 spacings above it (z does not count in 2-D)
-    EXPECT_EQ(build("    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0) (0.1 0.1 0) (0.05 0.12 1)); }\n"),
-              "");
+    EXPECT_EQ(
+        build(
+            "    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0) (0.1 0.1 0) (0.05 0.12 1)); }\n"),
+        "");
 }
 
 TEST(ParticleProbes, LocationFarFromTheSoilIsAnError) {
     // the second location, on its own line, is 5 m above the lattice
-    EXPECT_TRUE(test::mentions(build("    tip\n    {\n        type particleProbes; fields (U);\n"
-                           "        probeLocations ((0.05 0.05 0)\n                        (0.05 5 0));\n    }\n"),
-                     {"system/controlDict:7: keyword 'probeLocations' in 'functions/tip'", "probe 1 at (0.05 5 0)",
-                      "is 4.905 m from the nearest soil particle (origId 94 at (0.045 0.095 0))",
-                      "farther than maxDistance 0.03 m (3 particle spacings of 0.01 m; the default)",
-                      "larger maxDistance"}));
+    EXPECT_TRUE(test::mentions(
+        build("    tip\n    {\n        type particleProbes; fields (U);\n"
+              "        probeLocations ((0.05 0.05 0)\n                        (0.05 5 0));\n    }\n"),
+        {"system/controlDict:7: keyword 'probeLocations' in 'functions/tip'", "probe 1 at (0.05 5 0)",
+         "is 4.905 m from the nearest soil particle (origId 94 at (0.045 0.095 0))",
+         "farther than maxDistance 0.03 m (3 particle spacings of 0.01 m; the default)", "larger maxDistance"}));
     // maxDistance moves the limit
     EXPECT_EQ(build("    tip { type particleProbes; fields (U); probeLocations ((0.05 5 0)); maxDistance 10; }\n"), "");
-    EXPECT_TRUE(test::mentions(build("    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0)); maxDistance 0; }\n"),
-                     {"keyword 'maxDistance' in 'functions/tip'", "positive"}));
+    EXPECT_TRUE(test::mentions(
+        build("    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0)); maxDistance 0; }\n"),
+        {"keyword 'maxDistance' in 'functions/tip'", "positive"}));
 }

@@ -30,7 +30,7 @@ struct SpunPoint : IntegrableSystem {
     double t = 0, w = 0;
     SymmTensor sigma{3, 1, 0, -1, 0, 0.5}, saved, mid;
     explicit SpunPoint(bool s) : split(s) {}
-    Vec3 spin() const { return {0, 0, w}; }  // (w_yz, w_xz, w_xy)
+    Vec3 spin() const { return {0, 0, w}; } // (w_yz, w_xz, w_xy)
     void computeRates() override { w = w0 * (1 + t / tau); }
     void kick(double) override {}
     void drift(double dt) override { t += dt; }
@@ -39,7 +39,10 @@ struct SpunPoint : IntegrableSystem {
     void updateStress(double dt) override { sigma += jaumannIncrement(sigma, spin(), dt); }
     void keepMidpointStress() override { mid = sigma; }
     void updateStressSplit(double dt, bool midpoint) override {
-        if (!split) { updateStress(dt); return; }
+        if (!split) {
+            updateStress(dt);
+            return;
+        }
         sigma += jaumannIncrement(midpoint ? mid : sigma, spin(), dt); // no strain: sigma~ = sigma
     }
 };
@@ -58,8 +61,8 @@ double error(bool split, int nSteps) {
 TEST(StressRotationSplit, PredictorCorrectorRotatesAtSecondOrder) {
     const double e1 = error(true, 100), e2 = error(true, 200), e3 = error(true, 400);
     const double u1 = error(false, 100), u2 = error(false, 200);
-    std::cout << "rotation error, split (Eq. 3-59d): " << e1 << " " << e2 << " " << e3
-              << "; rotating sigma^n: " << u1 << " " << u2 << "\n";
+    std::cout << "rotation error, split (Eq. 3-59d): " << e1 << " " << e2 << " " << e3 << "; rotating sigma^n: " << u1
+              << " " << u2 << "\n";
     EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.2);
     EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2);
     EXPECT_NEAR(std::log2(u1 / u2), 1.0, 0.2); // what the split improves on
@@ -75,8 +78,12 @@ double quarterTurnError(int nSteps) {
     const double dx = 0.01, w = 1.0;
     const int n = 12;
     const SymmTensor s0{3, 1, 0, -1, 0, 0.5};
-    test::Lattice b = test::lattice2D(n, n, dx, 1e6, [&](const Vec3& x) { return Vec3{-w * x.y, w * x.x, 0}; },
-                                      Vec3{-0.5 * n * dx, -0.5 * n * dx, 0}); // rigid rotation, counter-clockwise
+    test::Lattice b = test::lattice2D(
+        n, n, dx, 1e6,
+        [&](const Vec3& x) {
+            return Vec3{-w * x.y, w * x.x, 0};
+        },
+        Vec3{-0.5 * n * dx, -0.5 * n * dx, 0}); // rigid rotation, counter-clockwise
     b.soil.symmTensorFields = {{"sigma", std::vector<SymmTensor>(b.soil.size(), s0)}};
     const std::string props = R"(
         kernel { type cubicSpline; }
@@ -108,8 +115,8 @@ double quarterTurnError(int nSteps) {
 
 TEST(StressRotationSplit, CloudCarriesStressRoundWithTheBlock) {
     const double e1 = quarterTurnError(100), e2 = quarterTurnError(200);
-    std::cout << "quarter turn of a stressed block in 100 and 200 steps: worst interior stress error "
-              << e1 << ", " << e2 << "\n";
+    std::cout << "quarter turn of a stressed block in 100 and 200 steps: worst interior stress error " << e1 << ", "
+              << e2 << "\n";
     EXPECT_LT(e1, 1e-3);
     EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.25);
 }

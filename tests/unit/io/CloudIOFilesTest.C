@@ -42,8 +42,7 @@ TEST(CloudIOAtomic, ExceptionDuringWriteKeepsOldFolder) {
         TimeFolderTransaction tx(d.path(), "1");
         test::writeText(tx.dir() / "new", "new");
         throw std::runtime_error("solver died");
-    } catch (const std::runtime_error&) {
-    }
+    } catch (const std::runtime_error&) {}
     EXPECT_EQ(entries(d.path()), std::vector<std::string>{"1"});
     EXPECT_EQ(entries(d / "1"), std::vector<std::string>{"old"});
 }
@@ -60,7 +59,7 @@ TEST(CloudIOAtomic, CommitReplacesOldFolder) {
     EXPECT_FALSE(fs::exists(d / "1/lagrangian/soil/stale"));
     test::expectSameCloud(c, readFoamCloud(d / "1", "soil"), 0);
     EXPECT_EQ(entries(d.path()), std::vector<std::string>{"1"}); // no temp or old copies left
-    tx.commit();                                                 // second commit: no-op
+    tx.commit(); // second commit: no-op
     EXPECT_TRUE(fs::exists(d / "1/lagrangian/soil/positions"));
 }
 
@@ -98,8 +97,8 @@ TEST(CloudIOAtomic, TimeNameOfFolder) {
 
 TEST(CloudIOTimes, ListTimeFoldersOrdering) {
     TempDir d("times");
-    for (const char* n : {"10", "0.5", "2", "1e-05", "0", "-1", "constant", "system", ".0.7.tmp-99",
-                          "0.orig", "abc", "1e", "VTK"})
+    for (const char* n :
+         {"10", "0.5", "2", "1e-05", "0", "-1", "constant", "system", ".0.7.tmp-99", "0.orig", "abc", "1e", "VTK"})
         fs::create_directories(d / n);
     test::writeText(d / "3", "a file, not a folder");
     const auto t = listTimeFolders(d.path());
@@ -122,8 +121,7 @@ TEST(CloudIOCase, BoundingMesh) {
     EXPECT_EQ(pts[6].x, -1); // bit 0 = x, bit 1 = y, bit 2 = z
     EXPECT_EQ(pts[6].y, 2);
     const std::string owner = test::readText(m / "owner");
-    EXPECT_NE(owner.find("note        \"nPoints:8 nCells:1 nFaces:6 nInternalFaces:0\";"),
-              std::string::npos);
+    EXPECT_NE(owner.find("note        \"nPoints:8 nCells:1 nFaces:6 nInternalFaces:0\";"), std::string::npos);
     EXPECT_EQ(FoamFileReader(m / "owner").readLabelList(), std::vector<long>(6, 0));
     EXPECT_TRUE(FoamFileReader(m / "neighbour").readLabelList().empty());
     EXPECT_NE(test::readText(m / "boundary").find("startFace       0;"), std::string::npos);

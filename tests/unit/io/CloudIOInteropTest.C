@@ -76,16 +76,16 @@ std::string num(double v) {
 }
 
 std::string sampleJson(const CloudData& c, std::size_t i) {
-    std::string s = "{\"positions\": [" + num(c.positions[i].x) + ", " + num(c.positions[i].y) + ", " +
-                    num(c.positions[i].z) + "]";
+    std::string s =
+        "{\"positions\": [" + num(c.positions[i].x) + ", " + num(c.positions[i].y) + ", " + num(c.positions[i].z) + "]";
     for (const auto& [n, v] : c.labelFields) s += ", \"" + n + "\": [" + std::to_string(v[i]) + "]";
     for (const auto& [n, v] : c.scalarFields) s += ", \"" + n + "\": [" + num(v[i]) + "]";
     for (const auto& [n, v] : c.vectorFields)
         s += ", \"" + n + "\": [" + num(v[i].x) + ", " + num(v[i].y) + ", " + num(v[i].z) + "]";
     for (const auto& [n, v] : c.symmTensorFields) {
         const SymmTensor& x = v[i];
-        s += ", \"" + n + "\": [" + num(x.xx) + ", " + num(x.xy) + ", " + num(x.xz) + ", " + num(x.yy) +
-             ", " + num(x.yz) + ", " + num(x.zz) + "]";
+        s += ", \"" + n + "\": [" + num(x.xx) + ", " + num(x.xy) + ", " + num(x.xz) + ", " + num(x.yy) + ", " +
+            num(x.yz) + ", " + num(x.zz) + "]";
     }
     return s + "}";
 }
@@ -108,9 +108,12 @@ void writeControlDict(const fs::path& caseDir, bool binary) {
                         "application     sphGeoFoam;\nstartFrom       startTime;\nstartTime       0;\n"
                         "stopAt          endTime;\nendTime         1;\ndeltaT          0.25;\n"
                         "writeControl    timeStep;\nwriteInterval   1;\npurgeWrite      0;\n"
-                        "writeFormat     " + std::string(binary ? "binary" : "ascii") + ";\n"
+                        "writeFormat     " +
+                        std::string(binary ? "binary" : "ascii") +
+                        ";\n"
                         "writePrecision  8;\nwriteCompression off;\ntimeFormat      general;\n"
-                        "timePrecision   6;\nrunTimeModifiable false;\n" + foamFileFooter());
+                        "timePrecision   6;\nrunTimeModifiable false;\n" +
+                        foamFileFooter());
 }
 
 void writeCases(const fs::path& root) {
@@ -143,17 +146,17 @@ void writeCases(const fs::path& root) {
 
     std::string j = "{\n  \"cases\": [\"ascii\", \"binary\"],\n  \"xdmf\": \"hdf5/run.xmf\",\n  \"times\": [";
     for (int k = 0; k < 4; ++k)
-        j += std::string(k ? ", " : "") + "{\"name\": \"" + kTimes[k].name + "\", \"value\": " +
-             num(kTimes[k].value) + "}";
+        j += std::string(k ? ", " : "") + "{\"name\": \"" + kTimes[k].name + "\", \"value\": " + num(kTimes[k].value) +
+            "}";
     j += "],\n  \"clouds\": {";
     for (int c = 0; c < 2; ++c) {
         j += std::string(c ? "," : "") + "\n    \"" + all[c].name + "\": {\"fields\": " + kindsJson(all[c]) +
-             ", \"times\": {";
+            ", \"times\": {";
         for (int k = 0; k < 4; ++k) {
             const CloudData& cd = all[2 * k + c];
             const std::size_t n = cd.size();
-            j += std::string(k ? ", " : "") + "\n      \"" + kTimes[k].name + "\": {\"n\": " +
-                 std::to_string(n) + ", \"samples\": {";
+            j += std::string(k ? ", " : "") + "\n      \"" + kTimes[k].name + "\": {\"n\": " + std::to_string(n) +
+                ", \"samples\": {";
             const std::size_t idx[] = {0, 3, n - 1};
             for (int s = 0; s < 3; ++s)
                 j += std::string(s ? ", " : "") + "\"" + std::to_string(idx[s]) + "\": " + sampleJson(cd, idx[s]);
@@ -192,8 +195,7 @@ TEST(CloudIOInterop, WriteSyntheticCase) {
             EXPECT_TRUE(fs::exists(caseDir / kTimes[k].name / "uniform/lagrangian/soil/cloudProperties"));
             test::expectSameCloud(soil(k, kTimes[k].value), readFoamCloud(caseDir / kTimes[k].name, "soil"),
                                   std::string(cs) == "binary" ? 0 : 1e-7);
-            test::expectSameCloud(boulders(kTimes[k].value),
-                                  readFoamCloud(caseDir / kTimes[k].name, "boulders"), 1e-7);
+            test::expectSameCloud(boulders(kTimes[k].value), readFoamCloud(caseDir / kTimes[k].name, "boulders"), 1e-7);
         }
     }
     ASSERT_EQ(hdf5ListTimes(root / "hdf5/run.h5").size(), 4u);

@@ -21,9 +21,7 @@ namespace {
 std::string errorOf(const std::function<void()>& f) {
     try {
         f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "<no InputError>";
 }
 
@@ -119,8 +117,7 @@ TEST(CloudIO, AsciiPositionsFormat) {
     c.name = "soil";
     c.positions = {{1.5, -2, 3}};
     writeAt(d.path(), "0", c, {false, 6});
-    EXPECT_NE(test::readText(d / "0/lagrangian/soil/positions").find("\n1\n(\n(1.5 -2 3) 0\n)\n"),
-              std::string::npos);
+    EXPECT_NE(test::readText(d / "0/lagrangian/soil/positions").find("\n1\n(\n(1.5 -2 3) 0\n)\n"), std::string::npos);
 }
 
 TEST(CloudIO, LengthMismatchThrowsNamingFile) {
@@ -128,8 +125,7 @@ TEST(CloudIO, LengthMismatchThrowsNamingFile) {
         TempDir d("mismatch");
         writeAt(d.path(), "0", test::makeCloud("soil", 10, 0, false), {bin, 6});
         writeAt(d.path(), "1", test::makeCloud("soil", 7, 0, false), {bin, 6});
-        fs::copy_file(d / "1/lagrangian/soil/rho", d / "0/lagrangian/soil/rho",
-                      fs::copy_options::overwrite_existing);
+        fs::copy_file(d / "1/lagrangian/soil/rho", d / "0/lagrangian/soil/rho", fs::copy_options::overwrite_existing);
         const std::string e = errorOf([&] { readFoamCloud(d / "0", "soil"); });
         EXPECT_NE(e.find((d / "0/lagrangian/soil/rho").string()), std::string::npos) << e;
         EXPECT_NE(e.find("7 values"), std::string::npos) << e;
@@ -154,17 +150,15 @@ TEST(CloudIO, MalformedAsciiNamesFileAndLine) {
 
 TEST(CloudIO, DeclaredSizeMismatchInFile) {
     const std::string head = foamFileHeader("scalarField", "0", "rho");
-    EXPECT_NE(errorOf([&] { FoamFileReader(head + "3\n(\n1\n2\n)\n", "f").readScalarList(); })
-                  .find(": list declares 3 entries, found 2"),
+    EXPECT_NE(errorOf([&] {
+                  FoamFileReader(head + "3\n(\n1\n2\n)\n", "f").readScalarList();
+              }).find(": list declares 3 entries, found 2"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { FoamFileReader(head + "1\n(\n1\n2\n)\n", "f").readScalarList(); })
-                  .find("longer than"),
+    EXPECT_NE(errorOf([&] { FoamFileReader(head + "1\n(\n1\n2\n)\n", "f").readScalarList(); }).find("longer than"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { FoamFileReader(head + "2(1 2) x", "f").readScalarList(); })
-                  .find("unexpected 'x'"),
+    EXPECT_NE(errorOf([&] { FoamFileReader(head + "2(1 2) x", "f").readScalarList(); }).find("unexpected 'x'"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { FoamFileReader("Foam { }", "f").readScalarList(); }).find("f:1:"),
-              std::string::npos);
+    EXPECT_NE(errorOf([&] { FoamFileReader("Foam { }", "f").readScalarList(); }).find("f:1:"), std::string::npos);
 }
 
 TEST(CloudIO, TruncatedBinaryThrows) {
@@ -180,10 +174,8 @@ TEST(CloudIO, TruncatedBinaryThrows) {
 TEST(CloudIO, ReadsOpenFOAMStyleVariants) {
     const std::string hb = foamFileHeader("scalarField", "0", "a", true);
     const std::string ha = foamFileHeader("scalarField", "0", "a");
-    EXPECT_EQ(FoamFileReader(ha + "3{2.5}\n// c\n", "f").readScalarList(),
-              (std::vector<double>{2.5, 2.5, 2.5}));
-    EXPECT_EQ(FoamFileReader(ha + "/* x */ 2(1 /*y*/ -3e2)", "f").readScalarList(),
-              (std::vector<double>{1, -300}));
+    EXPECT_EQ(FoamFileReader(ha + "3{2.5}\n// c\n", "f").readScalarList(), (std::vector<double>{2.5, 2.5, 2.5}));
+    EXPECT_EQ(FoamFileReader(ha + "/* x */ 2(1 /*y*/ -3e2)", "f").readScalarList(), (std::vector<double>{1, -300}));
     EXPECT_TRUE(FoamFileReader(hb + "\n0\n", "f").readScalarList().empty()); // v1912 bare 0
     EXPECT_TRUE(FoamFileReader(hb + "\n0()\n", "f").readScalarList().empty());
     const std::string hl = foamFileHeader("labelField", "0", "a");

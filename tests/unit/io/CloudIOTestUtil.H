@@ -31,7 +31,7 @@ public:
     explicit TempDir(const std::string& tag) {
         static int counter = 0;
         path_ = fs::temp_directory_path() /
-                ("sgf-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("sgf-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
@@ -67,8 +67,15 @@ inline void writeText(const fs::path& p, const std::string& s) {
 inline CloudData makeCloud(const std::string& name, std::size_t n, double t, bool nasty) {
     std::mt19937_64 rng(12345 + static_cast<unsigned>(n) + static_cast<unsigned>(t * 1000));
     std::uniform_real_distribution<double> u(-1, 1);
-    const double special[] = {1.0 / 3.0, 5e-324, -0.0, 1e308, M_PI * 1e-300, 0.1 + 0.2,
-                              123456789.123456789, -2.5e-17, 2.2250738585072014e-308};
+    const double special[] = {1.0 / 3.0,
+                              5e-324,
+                              -0.0,
+                              1e308,
+                              M_PI * 1e-300,
+                              0.1 + 0.2,
+                              123456789.123456789,
+                              -2.5e-17,
+                              2.2250738585072014e-308};
     auto val = [&](std::size_t i, int k) {
         if (nasty && (i + k) % 4 == 0) return special[(i + k) % (sizeof special / sizeof *special)];
         if (nasty) return u(rng) * std::pow(10.0, (static_cast<int>(i) % 13) - 6);
@@ -130,8 +137,7 @@ inline void expectSameCloud(const CloudData& a, const CloudData& b, double relTo
     for (const auto& [n, v] : a.scalarFields) {
         const auto* w = b.findScalar(n);
         ASSERT_NE(w, nullptr) << n;
-        for (std::size_t i = 0; i < v.size(); ++i)
-            ASSERT_TRUE(sameComps(&v[i], &(*w)[i], 1, relTol)) << n << " " << i;
+        for (std::size_t i = 0; i < v.size(); ++i) ASSERT_TRUE(sameComps(&v[i], &(*w)[i], 1, relTol)) << n << " " << i;
     }
     for (const auto& [n, v] : a.vectorFields) {
         const auto* w = b.findVector(n);

@@ -153,8 +153,7 @@ TEST(Hdf5, XdmfDescribesEveryTime) {
 
     // Elsewhere than beside the .h5: absolute path.
     writeXdmfForHdf5(f, d / "sub/other.xmf");
-    EXPECT_NE(test::readText(d / "sub/other.xmf").find(">" + f.string() + ":/t0/soil/positions<"),
-              std::string::npos);
+    EXPECT_NE(test::readText(d / "sub/other.xmf").find(">" + f.string() + ":/t0/soil/positions<"), std::string::npos);
 }
 
 TEST(Hdf5, ReadErrorsNameTheFile) {
@@ -165,13 +164,10 @@ TEST(Hdf5, ReadErrorsNameTheFile) {
     auto msg = [](const std::function<void()>& fn) {
         try {
             fn();
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
+        } catch (const InputError& e) { return std::string(e.what()); }
         return std::string("<no InputError>");
     };
-    EXPECT_NE(msg([&] { hdf5ReadCloud(f, "7", "soil"); }).find(f.string() + ": no time '7'"),
-              std::string::npos);
+    EXPECT_NE(msg([&] { hdf5ReadCloud(f, "7", "soil"); }).find(f.string() + ": no time '7'"), std::string::npos);
     EXPECT_NE(msg([&] { hdf5ReadCloud(f, "0", "sand"); }).find("no cloud 'sand'"), std::string::npos);
     test::writeText(d / "junk.h5", "not hdf5");
     EXPECT_NE(msg([&] { hdf5ListTimes(d / "junk.h5"); }).find("junk.h5"), std::string::npos);

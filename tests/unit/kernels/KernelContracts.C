@@ -86,7 +86,8 @@ TEST(KernelContracts, PairGradientsAntisymmetricAndLatticeSumsToOne) {
                 const double r2 = mag2(r);
                 if (r2 >= F.rc2) continue;
                 s += k->W(std::sqrt(r2));
-                gx += F(r2) * r.x; gy += F(r2) * r.y;
+                gx += F(r2) * r.x;
+                gy += F(r2) * r.y;
             }
             const double vol = std::pow(dx, dim);
             EXPECT_NEAR(s * vol, 1.0, 0.03) << name << " " << dim << "-D";

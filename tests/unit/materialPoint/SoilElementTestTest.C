@@ -11,7 +11,8 @@ using namespace sgf;
 
 namespace {
 ElementTestResult run(const std::string& material, const std::string& test) {
-    return runSoilElementTest(Dictionary::fromString("dimension 3; material { " + material + " } test { " + test + " }"));
+    return runSoilElementTest(
+        Dictionary::fromString("dimension 3; material { " + material + " } test { " + test + " }"));
 }
 const std::string kEPP = "type druckerPrager; rho 1800; K 50e6; nu 0.3; phi 0; c 10e3; matching shear;"; // G = 23 MPa
 } // namespace
@@ -46,8 +47,10 @@ TEST(SoilElementTest, MonotonicShearEndsAtTheStrength) {
     // a viscoplastic clay is stronger at a higher rate
     const std::string vp = "type viscoplasticDruckerPrager; rho 1800; K 50e6; nu 0.3; phi 0; c 10e3; matching shear;"
                            " gamma1 100; gamma2 0.07;";
-    const double slow = run(vp, "type monotonicSimpleShear; gammaMax 0.01; rate 1e-3; steps 1000;").curves[0].back().tau;
-    const double fast = run(vp, "type monotonicSimpleShear; gammaMax 0.01; rate 1e-1; steps 1000;").curves[0].back().tau;
+    const double slow =
+        run(vp, "type monotonicSimpleShear; gammaMax 0.01; rate 1e-3; steps 1000;").curves[0].back().tau;
+    const double fast =
+        run(vp, "type monotonicSimpleShear; gammaMax 0.01; rate 1e-1; steps 1000;").curves[0].back().tau;
     EXPECT_GT(slow, 10e3);
     EXPECT_GT(fast, slow);
 }

@@ -29,17 +29,16 @@ CloudData trio(double t) {
     return c;
 }
 
-void trioCase(const fs::path& dir, Format f = Format::ascii) {
-    writeCase(dir, {0, 0.1, 0.2}, trio, f);
-}
+void trioCase(const fs::path& dir, Format f = Format::ascii) { writeCase(dir, {0, 0.1, 0.2}, trio, f); }
 
 } // namespace
 
 TEST(ProbeHistoriesDict, DerivedPQAndComponents) {
     TempCase c("derived");
     trioCase(c.path());
-    const auto r = run(c.path(), "fields (p q sigma_xy sigma_zz U_mag sigma);\n"
-                                 "probes { b { type particle; location (0.011 0 0); } }\n");
+    const auto r = run(c.path(),
+                       "fields (p q sigma_xy sigma_zz U_mag sigma);\n"
+                       "probes { b { type particle; location (0.011 0 0); } }\n");
     EXPECT_EQ(r.followedIds[0], 1);
     // particle 1: sigma = (-200 30 0 -400 0 -600)
     EXPECT_DOUBLE_EQ(historyOf(r, "p").values[0][0][0], 400.0);
@@ -81,8 +80,9 @@ TEST(ProbeHistoriesDict, ErrorsNameFileLineAndKeyword) {
     EXPECT_NE(e.find("unknown field 'sigma_qq'"), std::string::npos) << e;
 
     e = errorOf([&] {
-        run(c.path(), "fields (U);\nprobes\n{\n    a { type particle; location (0 0 0); }\n"
-                      "    b { type sensor; location (0 0 0); }\n}\n");
+        run(c.path(),
+            "fields (U);\nprobes\n{\n    a { type particle; location (0 0 0); }\n"
+            "    b { type sensor; location (0 0 0); }\n}\n");
     });
     EXPECT_NE(e.find(file + ":5: keyword 'type'"), std::string::npos) << e;
     EXPECT_NE(e.find("'sensor'"), std::string::npos) << e;
@@ -128,9 +128,10 @@ TEST(ProbeHistoriesDict, PointProbeNeedsSpacing) {
 TEST(ProbeHistoriesFormat, OpenFoamProbesLayout) {
     TempCase c("layout");
     trioCase(c.path());
-    const auto r = run(c.path(), "fields (U epsilonP sigma);\nprobes\n{\n"
-                                 "    crest { type particle; location (0.0201 0.001 0); }\n"
-                                 "    toe { type point; location (0.01 0 0); }\n}\n");
+    const auto r = run(c.path(),
+                       "fields (U epsilonP sigma);\nprobes\n{\n"
+                       "    crest { type particle; location (0.0201 0.001 0); }\n"
+                       "    toe { type point; location (0.01 0 0); }\n}\n");
     const auto U = lines(readText(r.outputDir / "U"));
     ASSERT_EQ(U.size(), 2u + 2u + 3u);
     EXPECT_EQ(U[0].rfind("# Probe 0 (0.0201 0.001 0)  # crest: particle origId 2 at (0.02 0 0) at time 0", 0), 0u)

@@ -9,8 +9,8 @@ using namespace sgf::probeTest;
 
 namespace {
 
-const Vec3 V{0.3, -0.2, 0.0};   // constant velocity
-const Vec3 A{1.5, -9.81, 0.0};  // constant acceleration
+const Vec3 V{0.3, -0.2, 0.0}; // constant velocity
+const Vec3 A{1.5, -9.81, 0.0}; // constant acceleration
 const Vec3 U0{0.1, 0.4, 0.0};
 
 /// Ten particles on a line moving with velocity V (U and displacement exact).
@@ -89,8 +89,9 @@ TEST(ProbeHistoriesParticle, ConstantVelocityExactAsciiAndBinary) {
 TEST(ProbeHistoriesParticle, ConstantAccelerationUniformSpacing) {
     TempCase c("acc");
     writeCase(c.path(), tenths(6), accelerating, Format::binary);
-    const auto r = run(c.path(), "fields (acceleration acceleration_y U);\n"
-                                 "probes { a { type particle; location (0.02 0 0); } }\n");
+    const auto r = run(c.path(),
+                       "fields (acceleration acceleration_y U);\n"
+                       "probes { a { type particle; location (0.02 0 0); } }\n");
     const auto& a = historyOf(r, "acceleration");
     ASSERT_EQ(a.values.size(), 6u);
     for (std::size_t k = 0; k < a.values.size(); ++k) { // ends one-sided, interior central
@@ -164,8 +165,10 @@ probes
         EXPECT_EQ(e.values[k][0][0], 400.0 + k) << k;
         EXPECT_EQ(historyOf(r, "U").values[k][0][0], 4.0);
         EXPECT_EQ(historyOf(r, "origId").values[k][0][0], 4.0);
-        if (k < 3) EXPECT_EQ(e.values[k][1][0], 700.0 + k) << k;
-        else EXPECT_TRUE(std::isnan(e.values[k][1][0])) << k;
+        if (k < 3)
+            EXPECT_EQ(e.values[k][1][0], 700.0 + k) << k;
+        else
+            EXPECT_TRUE(std::isnan(e.values[k][1][0])) << k;
     }
     ASSERT_EQ(r.warnings.size(), 1u); // warned once, not at every time
     EXPECT_NE(r.warnings[0].find("origId 7"), std::string::npos) << r.warnings[0];

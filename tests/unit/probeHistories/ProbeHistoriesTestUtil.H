@@ -35,7 +35,7 @@ public:
         static int counter = 0;
         // the case folder's name is also the HDF5 file's name
         path_ = fs::temp_directory_path() /
-                ("sgf-probe-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("sgf-probe-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         fs::remove_all(path_);
         fs::create_directories(path_ / "system");
     }
@@ -108,8 +108,7 @@ template <class V> V& field(std::vector<std::pair<std::string, V>>& fs, const st
 /// Write the case: one time folder per time (with cloudProperties), clouds
 /// from make(t), as foam ascii (17 digits), foam binary, or HDF5 only.
 inline void writeCase(const fs::path& caseDir, const std::vector<double>& times,
-                      const std::function<CloudData(double)>& make, Format fmt, double spacing = 0.01,
-                      int dim = 2) {
+                      const std::function<CloudData(double)>& make, Format fmt, double spacing = 0.01, int dim = 2) {
     CloudGeometry g;
     g.dim = dim;
     g.spacing = spacing;
@@ -121,8 +120,10 @@ inline void writeCase(const fs::path& caseDir, const std::vector<double>& times,
         const std::string name = timeName(t);
         const CloudData c = make(t);
         TimeFolderTransaction tx(caseDir, name);
-        if (fmt != Format::hdf5) writeFoamCloud(tx.dir(), c, {fmt == Format::binary, 17}, name);
-        else h5->write(t, name, {&c});
+        if (fmt != Format::hdf5)
+            writeFoamCloud(tx.dir(), c, {fmt == Format::binary, 17}, name);
+        else
+            h5->write(t, name, {&c});
         fs::create_directories(tx.dir() / "uniform" / "lagrangian" / "soil");
         writeFile(tx.dir() / "uniform" / "lagrangian" / "soil" / "cloudProperties", cloudGeometryText(g));
         tx.commit();
@@ -130,8 +131,8 @@ inline void writeCase(const fs::path& caseDir, const std::vector<double>& times,
 }
 
 /// Run with the dictionary text (written as system/probeHistoriesDict).
-inline ProbeHistoriesResult run(const fs::path& caseDir, const std::string& dictText,
-                                const std::string& timeRange = "", bool latest = false, bool write = true) {
+inline ProbeHistoriesResult run(const fs::path& caseDir, const std::string& dictText, const std::string& timeRange = "",
+                                bool latest = false, bool write = true) {
     writeText(caseDir / "system" / "probeHistoriesDict", dictText);
     ProbeHistoriesOptions o;
     o.timeRange = timeRange;
@@ -144,9 +145,7 @@ inline ProbeHistoriesResult run(const fs::path& caseDir, const std::string& dict
 inline std::string errorOf(const std::function<void()>& f) {
     try {
         f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "<no InputError>";
 }
 

@@ -28,10 +28,11 @@ std::string withDivisions(const std::string& divisions) {
 TEST(SetParticlesBudget, MistypedSpacingIsRefusedBeforeAnythingIsMade) {
     // 1e-9 mm: 2e11 x 1e11 lattice points; without the count this allocates until the memory is gone
     const std::string e = errorOf(withSpacing(column2D("", "blocks ( hex (0 1 2 3 4 5 6 7) column );\n"), "1e-9"));
-    EXPECT_TRUE(mentions(e, {"system/setParticlesDict:5:", "keyword 'blocks'", "2e+22 lattice points",
-                             "200000000000 x 100000000000 cells of 1e-12 m", "bytes in setParticles",
-                             "the solver needs up to", "more than the limit of", "memory of this machine",
-                             "'maxParticles N;'"}));
+    EXPECT_TRUE(
+        mentions(e,
+                 {"system/setParticlesDict:5:", "keyword 'blocks'", "2e+22 lattice points",
+                  "200000000000 x 100000000000 cells of 1e-12 m", "bytes in setParticles", "the solver needs up to",
+                  "more than the limit of", "memory of this machine", "'maxParticles N;'"}));
 }
 
 TEST(SetParticlesBudget, CellCountsBeyond32BitsAndBadCounts) {
@@ -41,8 +42,9 @@ TEST(SetParticlesBudget, CellCountsBeyond32BitsAndBadCounts) {
                             "           (0 0 1) (2147483648 0 1) (2147483648 1 1) (0 1 1) );\n"
                             "blocks ( hex (0 1 2 3 4 5 6 7) column (2147483648 1 1) );\n"
                             "materials { column sand; } density { sand 2650; }\n";
-    EXPECT_TRUE(mentions(errorOf(big), {"system/setParticlesDict:4:", "keyword 'blocks'", "2147483648 x 1 cells",
-                                        "more than the limit of"}));
+    EXPECT_TRUE(
+        mentions(errorOf(big),
+                 {"system/setParticlesDict:4:", "keyword 'blocks'", "2147483648 x 1 cells", "more than the limit of"}));
     EXPECT_TRUE(mentions(errorOf(withDivisions("(-5 50 1)")),
                          {"system/setParticlesDict:5:", "keyword 'blocks'", "divisions must be >= 1, found -5"}));
     EXPECT_TRUE(mentions(errorOf(withDivisions("(1e300 50 1)")),
@@ -62,16 +64,17 @@ TEST(SetParticlesBudget, MaxParticlesCountsLatticeWallsAndFilledRegions) {
                          {"system/setParticlesDict:5:", "5000 lattice points", "limit of 4999 particles",
                           "maxParticles at system/setParticlesDict:8", "raise maxParticles"}));
     // a floor wall of 2 layers adds its particles to the 5000 of the lattice
-    EXPECT_TRUE(mentions(errorOf(column2D("maxParticles 5000;\n"
-                                          "walls { floor { type plane; point (0 0 0); normal (0 1 0); layers 2; } }\n")),
-                         {"system/setParticlesDict:9:", "wall 'floor' would have about", "x 2 layers",
-                          "with the 5000 particles counted before", "limit of 5000 particles"}));
+    EXPECT_TRUE(
+        mentions(errorOf(column2D("maxParticles 5000;\n"
+                                  "walls { floor { type plane; point (0 0 0); normal (0 1 0); layers 2; } }\n")),
+                 {"system/setParticlesDict:9:", "wall 'floor' would have about", "x 2 layers",
+                  "with the 5000 particles counted before", "limit of 5000 particles"}));
     // a box of 10 x 10 cells filled at its own spacing: 100 more
     const std::string filled = "regions ( box { min (0 0 0); max (10 10 0); action wall w; spacing 1; } );\n";
     EXPECT_EQ(errorOf(column2D("maxParticles 5100;\n" + filled)), "");
-    EXPECT_TRUE(mentions(errorOf(column2D("maxParticles 5099;\n" + filled)),
-                         {"system/setParticlesDict:9:", "keyword 'spacing'", "region 0 (box)", "100 cells",
-                          "limit of 5099 particles"}));
+    EXPECT_TRUE(mentions(
+        errorOf(column2D("maxParticles 5099;\n" + filled)),
+        {"system/setParticlesDict:9:", "keyword 'spacing'", "region 0 (box)", "100 cells", "limit of 5099 particles"}));
 }
 
 TEST(SetParticlesBudget, MaxParticlesMustBeACount) {

@@ -14,7 +14,7 @@ namespace {
 
 std::string header(const std::string& cls, const std::string& obj) {
     return "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class " + cls +
-           ";\n    location \"constant/polyMesh\";\n    object " + obj + ";\n}\n// * * //\n\n";
+        ";\n    location \"constant/polyMesh\";\n    object " + obj + ";\n}\n// * * //\n\n";
 }
 
 /// Unit cube split at x = 0.5 into two hex cells (zones left, right); z scaled by zScale.
@@ -24,15 +24,15 @@ void writeTwoCellMesh(const TempCase& c, double zScale) {
     for (int z = 0; z < 2; ++z)
         for (int y = 0; y < 2; ++y)
             for (double x : xs)
-                pts += "(" + std::to_string(x) + " " + std::to_string(double(y)) + " " + std::to_string(z * zScale) + ")\n";
+                pts += "(" + std::to_string(x) + " " + std::to_string(double(y)) + " " + std::to_string(z * zScale) +
+                    ")\n";
     pts += ")\n";
     c.write("constant/polyMesh/points", header("vectorField", "points") + pts);
     c.write("constant/polyMesh/faces",
             header("faceList", "faces") +
                 "11\n(\n4(1 4 10 7)\n4(0 6 9 3)\n4(0 1 7 6)\n4(3 9 10 4)\n4(0 3 4 1)\n4(6 7 10 9)\n"
                 "4(2 5 11 8)\n4(1 2 8 7)\n4(4 10 11 5)\n4(1 4 5 2)\n4(7 8 11 10)\n)\n");
-    c.write("constant/polyMesh/owner",
-            header("labelList", "owner") + "11\n(\n0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n)\n");
+    c.write("constant/polyMesh/owner", header("labelList", "owner") + "11\n(\n0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n)\n");
     c.write("constant/polyMesh/neighbour", header("labelList", "neighbour") + "1\n(\n1\n)\n");
     c.write("constant/polyMesh/cellZones",
             header("regIOobject", "cellZones") +
@@ -98,9 +98,9 @@ TEST(SetParticlesMesh, ParticlesFromCells) {
 
 TEST(SetParticlesCase, WritesTheStartFolder) {
     TempCase c("write");
-    const ParticleSetup s = build(column2D(
-        "initialStress { type geostatic; gravity (0 -9.81 0); K0 0.5; }\n"
-        "walls { floor { type plane; point (0 0 0); normal (0 1 0); layers 3; } }\n"));
+    const ParticleSetup s =
+        build(column2D("initialStress { type geostatic; gravity (0 -9.81 0); K0 0.5; }\n"
+                       "walls { floor { type plane; point (0 0 0); normal (0 1 0); layers 3; } }\n"));
     const WriteReport r = writeParticleSetup(s, c.path(), {});
     EXPECT_EQ(r.timeName, "0");
     EXPECT_TRUE(r.wroteMesh);

@@ -31,12 +31,14 @@ TEST(SetParticlesRegionDomain, ARegionOutsideTheBlocksIsAnError) {
                          {"system/setParticlesDict:10:", "region 0 (cylinder)", "(in y)"}));
     EXPECT_TRUE(mentions(errorOf(oneRegion("polygon { points ((300 0) (400 0) (300 50)); action delete; }")),
                          {"system/setParticlesDict:10:", "region 0 (polygon)", "(0.3 0 0) (0.4 0.05 0)"}));
-    EXPECT_TRUE(mentions(errorOf(oneRegion("halfSpace { point (0 200 0); normal (0 1 0); action delete; }")),
-                         {"system/setParticlesDict:10:", "region 0 (halfSpace)", "misses the bounding box of the blocks",
-                          "its nearest corner (0 0.1 0) is 0.1 m behind the plane"}));
+    EXPECT_TRUE(
+        mentions(errorOf(oneRegion("halfSpace { point (0 200 0); normal (0 1 0); action delete; }")),
+                 {"system/setParticlesDict:10:", "region 0 (halfSpace)", "misses the bounding box of the blocks",
+                  "its nearest corner (0 0.1 0) is 0.1 m behind the plane"}));
     // the dictionary form names the region by its key
-    EXPECT_TRUE(mentions(errorOf(column2D("regions\n{\n    far { type box; min (300 0 0); max (400 100 0); action delete; }\n}\n")),
-                         {"system/setParticlesDict:10:", "region far (box)"}));
+    EXPECT_TRUE(mentions(
+        errorOf(column2D("regions\n{\n    far { type box; min (300 0 0); max (400 100 0); action delete; }\n}\n")),
+        {"system/setParticlesDict:10:", "region far (box)"}));
 }
 
 TEST(SetParticlesRegionDomain, WhatMayLieOutside) {
@@ -54,8 +56,9 @@ TEST(SetParticlesRegionDomain, ARegionThatSelectsNothingIsAWarning) {
     // the lattice points lie at odd millimetres: none in [0.2, 0.8] x [0.2, 0.8]
     const ParticleSetup a = build(oneRegion("box { min (0.2 0.2 0); max (0.8 0.8 0); action delete; }"));
     EXPECT_EQ(a.soil.size(), 5000u);
-    EXPECT_TRUE(mentions(warningOf(a), {"Warning: region 0 (box) delete (system/setParticlesDict:10) selects no particle",
-                                        "no lattice point that the regions before it left lies inside it"}));
+    EXPECT_TRUE(mentions(warningOf(a),
+                         {"Warning: region 0 (box) delete (system/setParticlesDict:10) selects no particle",
+                          "no lattice point that the regions before it left lies inside it"}));
     // touching the blocks' face from outside meets the domain: a warning, not an error
     const ParticleSetup b = build(oneRegion("box { min (200 0 0); max (300 100 0); action delete; }"));
     EXPECT_TRUE(mentions(warningOf(b), {"region 0 (box) delete (system/setParticlesDict:10) selects no particle"}));
@@ -63,7 +66,8 @@ TEST(SetParticlesRegionDomain, ARegionThatSelectsNothingIsAWarning) {
     const ParticleSetup c = build(column2D("regions\n(\n"
                                            "    box { min (0 0 0); max (20 20 0); action delete; }\n"
                                            "    box { min (0 0 0); max (10 10 0); action material clay; }\n);\n"));
-    EXPECT_TRUE(mentions(warningOf(c), {"region 1 (box) material clay (system/setParticlesDict:11) selects no particle"}));
+    EXPECT_TRUE(
+        mentions(warningOf(c), {"region 1 (box) material clay (system/setParticlesDict:11) selects no particle"}));
     // regions that select particles are counted as before
     const ParticleSetup d = build(oneRegion("box { min (0 0 0); max (10 10 0); action material clay; }"));
     EXPECT_EQ(warningOf(d), "");

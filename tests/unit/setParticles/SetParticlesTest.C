@@ -59,10 +59,11 @@ TEST(SetParticlesLattice, SpacingWithoutDivisions) {
 }
 
 TEST(SetParticlesLattice, CountAndMass3D) {
-    const ParticleSetup s = build("dimension 3;\n"
-                                  "vertices ( (0 0 0) (1 0 0) (1 0.5 0) (0 0.5 0) (0 0 0.4) (1 0 0.4) (1 0.5 0.4) (0 0.5 0.4) );\n"
-                                  "blocks ( hex (0 1 2 3 4 5 6 7) box (10 5 4) simpleGrading (1 1 1) );\n"
-                                  "materials { box sand; } density { sand 2000; }\n");
+    const ParticleSetup s =
+        build("dimension 3;\n"
+              "vertices ( (0 0 0) (1 0 0) (1 0.5 0) (0 0.5 0) (0 0 0.4) (1 0 0.4) (1 0.5 0.4) (0 0.5 0.4) );\n"
+              "blocks ( hex (0 1 2 3 4 5 6 7) box (10 5 4) simpleGrading (1 1 1) );\n"
+              "materials { box sand; } density { sand 2000; }\n");
     ASSERT_EQ(s.soil.size(), 200u);
     EXPECT_NEAR(s.dx, 0.1, 1e-15);
     EXPECT_NEAR(total(s.soil.mass), 2000 * 1 * 0.5 * 0.4, 1e-9);
@@ -72,20 +73,22 @@ TEST(SetParticlesLattice, CountAndMass3D) {
 
 TEST(SetParticlesLattice, SkewedBlockMassIsExact) {
     // a parallelogram: edges of 10 spacings in both directions
-    const ParticleSetup s = build("dimension 2; particleSpacing 0.1;\n"
-                                  "vertices ( (0 0 0) (1 0 0) (1.6 0.8 0) (0.6 0.8 0) (0 0 1) (1 0 1) (1.6 0.8 1) (0.6 0.8 1) );\n"
-                                  "blocks ( hex (0 1 2 3 4 5 6 7) slope );\n"
-                                  "materials { slope sand; } density { sand 1000; }\n");
+    const ParticleSetup s =
+        build("dimension 2; particleSpacing 0.1;\n"
+              "vertices ( (0 0 0) (1 0 0) (1.6 0.8 0) (0.6 0.8 0) (0 0 1) (1 0 1) (1.6 0.8 1) (0.6 0.8 1) );\n"
+              "blocks ( hex (0 1 2 3 4 5 6 7) slope );\n"
+              "materials { slope sand; } density { sand 1000; }\n");
     EXPECT_EQ(s.soil.size(), 100u);
     EXPECT_NEAR(total(s.soil.mass), 1000 * 0.8, 1e-9); // base 1 x height 0.8
 }
 
 TEST(SetParticlesLattice, TwoBlocksTwoZones) {
-    const ParticleSetup s = build("dimension 2; convertToMeters 0.01;\n"
-                                  "vertices ( (0 0 0) (4 0 0) (4 1 0) (0 1 0) (0 0 1) (4 0 1) (4 1 1) (0 1 1)\n"
-                                  "           (4 2 0) (0 2 0) (4 2 1) (0 2 1) );\n"
-                                  "blocks ( hex (0 1 2 3 4 5 6 7) lower (20 5 1) hex (3 2 8 9 7 6 10 11) upper (20 5 1) );\n"
-                                  "materials { lower sand; upper clay; } density { sand 2000; clay 1500; }\n");
+    const ParticleSetup s =
+        build("dimension 2; convertToMeters 0.01;\n"
+              "vertices ( (0 0 0) (4 0 0) (4 1 0) (0 1 0) (0 0 1) (4 0 1) (4 1 1) (0 1 1)\n"
+              "           (4 2 0) (0 2 0) (4 2 1) (0 2 1) );\n"
+              "blocks ( hex (0 1 2 3 4 5 6 7) lower (20 5 1) hex (3 2 8 9 7 6 10 11) upper (20 5 1) );\n"
+              "materials { lower sand; upper clay; } density { sand 2000; clay 1500; }\n");
     ASSERT_EQ(s.soil.size(), 200u);
     EXPECT_EQ(s.zoneNames, (std::vector<std::string>{"lower", "upper"}));
     EXPECT_EQ(s.materialNames, (std::vector<std::string>{"sand", "clay"}));
@@ -127,8 +130,9 @@ TEST(SetParticlesStress, DefaultSurfaceIsTheTopOfEachColumn) {
 
 TEST(SetParticlesStress, LayersAddTheirWeights) {
     // clay (1800) above y = 50 mm, sand (2650) below; bottom particle carries both
-    const ParticleSetup s = build(column2D("initialStress { type geostatic; gravity (0 -10 0); K0 1; }\n"
-                                           "regions ( box { min (0 50 0); max (200 100 0); action material clay; } );\n"));
+    const ParticleSetup s =
+        build(column2D("initialStress { type geostatic; gravity (0 -10 0); K0 1; }\n"
+                       "regions ( box { min (0 50 0); max (200 100 0); action material clay; } );\n"));
     const std::size_t b = nearest(s, Vec3(0.1, 0, 0));
     EXPECT_NEAR(s.soil.sigma[b].yy, -10 * (1800 * 0.05 + 2650 * (0.05 - 0.001)), 1e-9);
     EXPECT_NEAR(s.soil.sigma[b].xx, s.soil.sigma[b].yy, 1e-12);
@@ -142,12 +146,12 @@ TEST(SetParticlesStress, ZeroByDefault) {
 }
 
 TEST(SetParticlesRegions, DeleteAndMaterial) {
-    const ParticleSetup s = build(column2D(
-        "regions\n(\n"
-        "    box { min (150 50 0); max (200 100 0); action delete; }\n"   // 25 x 25 particles
-        "    cylinder { p1 (50 50 0); p2 (50 50 1); radius 10; action material clay; }\n"
-        "    sphere { centre (100 20 0); radius 4; action setFields; fields { U (1 0 0); } }\n"
-        ");\n"));
+    const ParticleSetup s =
+        build(column2D("regions\n(\n"
+                       "    box { min (150 50 0); max (200 100 0); action delete; }\n" // 25 x 25 particles
+                       "    cylinder { p1 (50 50 0); p2 (50 50 1); radius 10; action material clay; }\n"
+                       "    sphere { centre (100 20 0); radius 4; action setFields; fields { U (1 0 0); } }\n"
+                       ");\n"));
     EXPECT_EQ(s.soil.size(), 5000u - 625u);
     EXPECT_EQ(s.materialNames, (std::vector<std::string>{"sand", "clay"}));
     long clay = 0, moving = 0;
@@ -165,13 +169,13 @@ TEST(SetParticlesRegions, DeleteAndMaterial) {
 }
 
 TEST(SetParticlesRegions, PolygonHalfSpaceInvertAndDictForm) {
-    const ParticleSetup a = build(column2D(
-        "regions ( polygon { points ((0 0) (200 0) (0 100)); action delete; invert yes; } );\n"));
+    const ParticleSetup a =
+        build(column2D("regions ( polygon { points ((0 0) (200 0) (0 100)); action delete; invert yes; } );\n"));
     for (const auto& x : a.soil.x) EXPECT_LE(x.x / 0.2 + x.y / 0.1, 1.0) << "outside the triangle";
     EXPECT_GT(a.soil.size(), 2300u);
     EXPECT_LT(a.soil.size(), 2600u);
-    const ParticleSetup b = build(column2D(
-        "regions { cut { type halfSpace; point (0 40 0); normal (0 1 0); action delete; } }\n"));
+    const ParticleSetup b =
+        build(column2D("regions { cut { type halfSpace; point (0 40 0); normal (0 1 0); action delete; } }\n"));
     EXPECT_EQ(b.soil.size(), 100u * 20u);
 }
 
@@ -229,11 +233,12 @@ TEST(SetParticlesWalls, NoCoincidentCornerParticles) {
 }
 
 TEST(SetParticlesWalls, ThreeDimensionalFloor) {
-    const ParticleSetup s = build("dimension 3;\n"
-                                  "vertices ( (0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1) );\n"
-                                  "blocks ( hex (0 1 2 3 4 5 6 7) cube (10 10 10) );\n"
-                                  "materials { cube sand; } density { sand 2000; }\n"
-                                  "walls { floor { type plane; point (0 0 0); normal (0 0 1); min (0 0 0); max (1 1 0); layers 2; } }\n");
+    const ParticleSetup s =
+        build("dimension 3;\n"
+              "vertices ( (0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1) );\n"
+              "blocks ( hex (0 1 2 3 4 5 6 7) cube (10 10 10) );\n"
+              "materials { cube sand; } density { sand 2000; }\n"
+              "walls { floor { type plane; point (0 0 0); normal (0 0 1); min (0 0 0); max (1 1 0); layers 2; } }\n");
     EXPECT_EQ(s.walls.size(), 14u * 14u * 2u); // (10 + 2*2) per side
     for (std::size_t i = 0; i < s.walls.size(); ++i) {
         EXPECT_NEAR(-s.walls.x[i].z, s.walls.distance[i], 1e-12);
@@ -246,8 +251,8 @@ TEST(SetParticlesRegions, LinearVelocityFieldAndWallsFromRegions) {
     const ParticleSetup s = build(column2D(
         "regions\n(\n"
         "    box { min (-1 -1 -1); max (300 300 1); action setFields;\n"
-        "          fields { U (0.5 0 0); gradU (0 0 0  2 0 0  0 0 0); origin (0 10 0); } }\n"   // U_x = 0.5 + 2 (y - 0.01)
-        "    box { min (0 0 0); max (10 100 0); action wall post; }\n"                          // 5 columns become a wall
+        "          fields { U (0.5 0 0); gradU (0 0 0  2 0 0  0 0 0); origin (0 10 0); } }\n" // U_x = 0.5 + 2 (y - 0.01)
+        "    box { min (0 0 0); max (10 100 0); action wall post; }\n" // 5 columns become a wall
         ");\n"));
     EXPECT_EQ(s.soil.size(), 5000u - 250u);
     for (std::size_t i = 0; i < s.soil.size(); ++i)
@@ -265,17 +270,19 @@ TEST(SetParticlesRegions, LinearVelocityFieldAndWallsFromRegions) {
     EXPECT_EQ(post, 250);
     // a 2-D gradient with out-of-plane components is an error naming gradU
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action setFields;"
-                               " fields { gradU (0 0 1  0 0 0  0 0 0); } } );\n")).find("gradU"), std::string::npos);
+                               " fields { gradU (0 0 1  0 0 0  0 0 0); } } );\n"))
+                  .find("gradU"),
+              std::string::npos);
 }
 
 TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
     // column2D: convertToMeters 0.001, 200 x 100 mm at 2 mm. A 3 mm wide post of 0.5 mm particles
     // (thinner than two soil spacings) and a disc of 0.5 mm particles that overlaps it.
-    const ParticleSetup s = build(column2D(
-        "regions\n(\n"
-        "    box { min (10 0 0); max (13 100 0); action wall post; spacing 0.5; }\n"
-        "    cylinder { p1 (50 50 -1); p2 (50 50 1); radius 5; action wall post; spacing 0.5; }\n"
-        ");\n"));
+    const ParticleSetup s =
+        build(column2D("regions\n(\n"
+                       "    box { min (10 0 0); max (13 100 0); action wall post; spacing 0.5; }\n"
+                       "    cylinder { p1 (50 50 -1); p2 (50 50 1); radius 5; action wall post; spacing 0.5; }\n"
+                       ");\n"));
     // the soil's lattice points inside both are deleted: x = 11 and 13 (centres 1, 3, ...) in the
     // post (2 columns of 50), and the points within 5 mm of (50, 50): 16 of them
     EXPECT_EQ(s.soil.size(), 5000u - 100u - 16u);
@@ -318,21 +325,28 @@ TEST(SetParticlesRegions, WallFilledAtItsOwnSpacing) {
     EXPECT_GT(disc, 300);
     // another shape, another action, an inverted box: errors naming spacing
     EXPECT_NE(errorOf(column2D("regions ( halfSpace { point (0 0 0); normal (1 0 0); action wall w; spacing 1; } );\n"))
-                  .find("spacing"), std::string::npos);
+                  .find("spacing"),
+              std::string::npos);
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action delete; spacing 1; } );\n"))
-                  .find("needs 'action wall"), std::string::npos);
-    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); invert yes; action wall w; spacing 1; } );\n"))
-                  .find("inverted"), std::string::npos);
-    EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action wall w; spacing 0; } );\n"))
-                  .find("spacing"), std::string::npos);
+                  .find("needs 'action wall"),
+              std::string::npos);
+    EXPECT_NE(
+        errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); invert yes; action wall w; spacing 1; } );\n"))
+            .find("inverted"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(column2D("regions ( box { min (0 0 0); max (9 9 0); action wall w; spacing 0; } );\n")).find("spacing"),
+        std::string::npos);
     EXPECT_NE(errorOf(column2D("regions ( box { min (0 0 0); max (100 100 0); action wall w; spacing 1e-6; } );\n"))
-                  .find("cuts its bounding box into 1e+16 cells"), std::string::npos);
+                  .find("cuts its bounding box into 1e+16 cells"),
+              std::string::npos);
 }
 
 TEST(SetParticlesRegions, WallNormalsOfAnInvertedBox) {
     // column2D: 200 x 100 mm at 2 mm; everything outside (10..190) x (10..90) mm becomes a frame
     // wall whose normals point back into the box, with the distance to its nearest face
-    const ParticleSetup s = build(column2D("regions ( box { min (10 10 0); max (190 90 0); invert yes; action wall frame; } );\n"));
+    const ParticleSetup s =
+        build(column2D("regions ( box { min (10 10 0); max (190 90 0); invert yes; action wall frame; } );\n"));
     long checked = 0;
     for (std::size_t k = 0; k < s.walls.size(); ++k) {
         const Vec3& x = s.walls.x[k];

@@ -26,7 +26,7 @@ public:
     explicit TempCase(const std::string& tag) {
         static int counter = 0;
         path_ = fs::temp_directory_path() /
-                ("sgf-setParticles-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("sgf-setParticles-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         fs::remove_all(path_);
         fs::create_directories(path_ / "system");
     }
@@ -48,20 +48,20 @@ private:
 
 inline const char* kDictName = "system/setParticlesDict";
 
-inline ParticleSetup build(const std::string& text, const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
+inline ParticleSetup build(const std::string& text,
+                           const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
                            bool fromMesh = false) {
     const Dictionary d = Dictionary::fromString(text, kDictName);
     return buildParticleSetup(d, SetupOptions{caseDir, fromMesh});
 }
 
 /// The message of the InputError that building from `text` throws ("" if none).
-inline std::string errorOf(const std::string& text, const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
+inline std::string errorOf(const std::string& text,
+                           const fs::path& caseDir = fs::temp_directory_path() / "sgf-no-such-case",
                            bool fromMesh = false) {
     try {
         build(text, caseDir, fromMesh);
-    } catch (const InputError& e) {
-        return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "";
 }
 
@@ -73,10 +73,10 @@ inline std::string column2D(const std::string& extra = "", const std::string& bl
            "dimension 2;\n"
            "particleSpacing 2;\n"
            "vertices ( (0 0 0) (200 0 0) (200 100 0) (0 100 0) (0 0 1) (200 0 1) (200 100 1) (0 100 1) );\n" +
-           (blocks.empty() ? std::string("blocks ( hex (0 1 2 3 4 5 6 7) column (100 50 1) );\n") : blocks) +
-           "materials { column sand; }\n"
-           "density { sand 2650; clay 1800; }\n" +
-           extra;
+        (blocks.empty() ? std::string("blocks ( hex (0 1 2 3 4 5 6 7) column (100 50 1) );\n") : blocks) +
+        "materials { column sand; }\n"
+        "density { sand 2650; clay 1800; }\n" +
+        extra;
 }
 
 } // namespace sgf::test::setParticles

@@ -29,14 +29,18 @@ std::vector<Vec3> accelerations(const std::string& tensile) {
     return c.fields().dvdt;
 }
 
-bool interior(int i) { const int a = i % 30, b = i / 30; return a >= 5 && a < 25 && b >= 5 && b < 25; }
+bool interior(int i) {
+    const int a = i % 30, b = i / 30;
+    return a >= 5 && a < 25 && b >= 5 && b < 25;
+}
 
 } // namespace
 
 TEST(ArtificialStressMeanField, RemovesTheSofteningOfASmoothTensileField) {
     const auto a0 = accelerations("");
     const auto plain = accelerations("tensileInstability { type artificialStress; epsilon 0.3; n 4; }");
-    const auto mean = accelerations("tensileInstability { type artificialStress; epsilon 0.3; n 4; removeMeanField yes; }");
+    const auto mean =
+        accelerations("tensileInstability { type artificialStress; epsilon 0.3; n 4; removeMeanField yes; }");
     const double exact = 1e4 / 0.3 / rho; // d sigma_yy / dy / rho
     double worstPlain = 0, worstMean = 0;
     for (std::size_t i = 0; i < a0.size(); ++i) {
@@ -63,8 +67,10 @@ TEST(ArtificialStressMeanField, StillPushesAClosingPairApart) {
         const auto& a = c.fields().dvdt;
         return a[q].x - a[p].x; // > 0: the pair separates
     };
-    const double none = relative(""), plain = relative("tensileInstability { type artificialStress; epsilon 0.3; n 4; }"),
-                 mean = relative("tensileInstability { type artificialStress; epsilon 0.3; n 4; removeMeanField yes; }");
+    const double none = relative(""),
+                 plain = relative("tensileInstability { type artificialStress; epsilon 0.3; n 4; }"),
+                 mean =
+                     relative("tensileInstability { type artificialStress; epsilon 0.3; n 4; removeMeanField yes; }");
     std::printf("pair separation rate: none %.4g, plain %.4g, mean field removed %.4g\n", none, plain, mean);
     EXPECT_LT(none, 0) << "tension pulls the pair together (the tensile instability)";
     EXPECT_GT(plain, 0);

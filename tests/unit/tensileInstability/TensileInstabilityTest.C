@@ -16,8 +16,12 @@ namespace {
 SymmTensor outer(const Vec3& n) { return {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z, n.z * n.z}; }
 
 void expectNear(const SymmTensor& a, const SymmTensor& b, double tol) {
-    EXPECT_NEAR(a.xx, b.xx, tol); EXPECT_NEAR(a.xy, b.xy, tol); EXPECT_NEAR(a.xz, b.xz, tol);
-    EXPECT_NEAR(a.yy, b.yy, tol); EXPECT_NEAR(a.yz, b.yz, tol); EXPECT_NEAR(a.zz, b.zz, tol);
+    EXPECT_NEAR(a.xx, b.xx, tol);
+    EXPECT_NEAR(a.xy, b.xy, tol);
+    EXPECT_NEAR(a.xz, b.xz, tol);
+    EXPECT_NEAR(a.yy, b.yy, tol);
+    EXPECT_NEAR(a.yz, b.yz, tol);
+    EXPECT_NEAR(a.zz, b.zz, tol);
 }
 
 /// A free 2-D patch of nx x nx particles under a uniform stress.
@@ -25,7 +29,9 @@ struct Patch {
     CloudGeometry g;
     CloudData soil;
     Patch(int nx, const SymmTensor& sigma, double dx = 0.01) {
-        g.dim = 2; g.spacing = dx; g.materialNames = {"m"};
+        g.dim = 2;
+        g.spacing = dx;
+        g.materialNames = {"m"};
         soil.name = "soil";
         std::vector<double> m, rho;
         std::vector<long> mat, ids;
@@ -33,7 +39,10 @@ struct Patch {
         for (int j = 0; j < nx; ++j)
             for (int i = 0; i < nx; ++i) {
                 soil.positions.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0});
-                m.push_back(1000 * dx * dx); rho.push_back(1000); mat.push_back(0); ids.push_back(j * nx + i);
+                m.push_back(1000 * dx * dx);
+                rho.push_back(1000);
+                mat.push_back(0);
+                ids.push_back(j * nx + i);
                 // a smooth shear flow plus a wiggle, so that smoothing has something to do
                 U.push_back({0.1 * j * dx + 0.01 * ((i + j) % 2), 0.0, 0.0});
             }
@@ -46,7 +55,8 @@ struct Patch {
         const auto props = Dictionary::fromString(
             "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
             "materials { m { type linearElastic; rho 1000; E 1e6; nu 0.3; } } gravity (0 0 0);\n"
-            "tensileInstability { " + tensile + " }");
+            "tensileInstability { " +
+            tensile + " }");
         return SphCloud("soil", props, g, soil, nullptr);
     }
 };
@@ -113,7 +123,8 @@ TEST(ConservativeSmoothing, ConservesMomentumAndSmooths) {
     const Patch p(12, {});
     SphCloud cs = p.cloud("type conservativeSmoothing; alpha 0.05;");
     auto stats = [&](const SphCloud& c, double& px, double& wiggle) {
-        px = 0; wiggle = 0;
+        px = 0;
+        wiggle = 0;
         const auto& f = c.fields();
         for (std::size_t i = 0; i < f.nSoil; ++i) {
             px += f.m[i] * f.v[i].x;
@@ -153,11 +164,13 @@ TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
             "kernel { type cubicSpline; } integrator { type leapFrog; } artificialViscosity { type none; }\n"
             "kernelGradientCorrection yes;\n"
             "materials { m { type linearElastic; rho 1e6; E 1e-6; nu 0.3; } } gravity (0 0 0);\n"
-            "tensileInstability { " + tensile + " }");
+            "tensileInstability { " +
+            tensile + " }");
         SphCloud c("soil", props, b.geom, b.soil, nullptr);
         c.computeRates(); // the velocity gradient the correction uses
         c.evolve(1e-9);
-        maxChange = 0; wiggleLeft = 0;
+        maxChange = 0;
+        wiggleLeft = 0;
         const auto& f = c.fields();
         for (std::size_t k = 0; k < f.nSoil; ++k) {
             const Vec3 d = f.v[k] - U[f.origId[k]];
@@ -168,10 +181,10 @@ TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
     double plain, corrected, w;
     run("type conservativeSmoothing; alpha 0.5;", 0, plain, w);
     run("type conservativeSmoothing; alpha 0.5; linearCorrection yes;", 0, corrected, w);
-    std::cout << "largest velocity change of a linear field by one smoothing: plain " << plain
-              << ", linear part kept " << corrected << "\n";
-    EXPECT_GT(plain, 1e-4);       // the edges are pulled (a velocity difference of 0.3 dx per dx)
-    EXPECT_LT(corrected, 1e-9);   // round-off
+    std::cout << "largest velocity change of a linear field by one smoothing: plain " << plain << ", linear part kept "
+              << corrected << "\n";
+    EXPECT_GT(plain, 1e-4); // the edges are pulled (a velocity difference of 0.3 dx per dx)
+    EXPECT_LT(corrected, 1e-9); // round-off
     double wc;
     run("type conservativeSmoothing; alpha 0.5; linearCorrection yes;", 1e-3, corrected, wc);
     EXPECT_LT(wc, 0.9e-3) << "the checkerboard on top of the linear field is still damped";

@@ -5,8 +5,7 @@
 
 namespace sgf {
 
-GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, double)
-    : BoundaryModel(d, name) {
+GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, double) : BoundaryModel(d, name) {
     d.checkKeywords({"type", "slip", "betaMax", "removeAt", "velocity", "rotation"});
     if (d.found("rotation")) {
         const Dictionary& r = d.subDict("rotation");
@@ -44,8 +43,9 @@ void GhostParticles::readTable(const Dictionary& d, const TokenList& t) {
     // table ( (t (vx vy vz)) ... )
     std::size_t i = 1;
     auto bad = [&](const std::string& m) {
-        d.error("velocity", m + (i < t.size() ? " at '" + t[i].text + "' (item " + std::to_string(i) + ")" : " at the end") +
-                                "; expected 'velocity table ((t0 (vx vy vz)) (t1 (vx vy vz)) ...);' with rising times");
+        d.error("velocity",
+                m + (i < t.size() ? " at '" + t[i].text + "' (item " + std::to_string(i) + ")" : " at the end") +
+                    "; expected 'velocity table ((t0 (vx vy vz)) (t1 (vx vy vz)) ...);' with rising times");
     };
     auto expect = [&](char c) {
         if (i >= t.size() || !t[i].isPunct(c)) bad(std::string("expected '") + c + "'");
@@ -61,7 +61,9 @@ void GhostParticles::readTable(const Dictionary& d, const TokenList& t) {
         const double time = number();
         expect('(');
         Vec3 v;
-        v.x = number(); v.y = number(); v.z = number();
+        v.x = number();
+        v.y = number();
+        v.z = number();
         expect(')');
         expect(')');
         if (!times_.empty() && !(time > times_.back())) bad("the times must rise");

@@ -79,8 +79,8 @@ public:
     const Vec3& rotationOrigin() const { return origin_; }
 
     /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
-    static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA,
-                              double dB, double betaMax, bool noSlip, double dMin) {
+    static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA, double dB, double betaMax,
+                              bool noSlip, double dMin) {
         const double beta = std::min(betaMax, 1.0 + dB / std::max(dA, dMin));
         if (noSlip) return (1.0 - beta) * vA + beta * vWall;
         const double vnA = dot(vA, n), vnW = dot(vWall, n);
@@ -92,8 +92,8 @@ private:
     bool noSlip_;
     double betaMax_;
     Vec3 velocity_;
-    double omega_ = 0;          ///< rotation rate [rad/s]
-    double rampTime_ = 0;       ///< time to reach omega_ [s]
+    double omega_ = 0; ///< rotation rate [rad/s]
+    double rampTime_ = 0; ///< time to reach omega_ [s]
     Vec3 axis_{0, 0, 1}, origin_;
     std::vector<double> times_; ///< velocity table
     std::vector<Vec3> values_;

@@ -5,9 +5,9 @@
 
 namespace sgf {
 
-void PenetrationGuard::build(const std::vector<Vec3>& x, std::size_t first,
-                             const std::vector<Vec3>& normal, const std::vector<double>& distance,
-                             const std::vector<int>& wallId, int nWalls, const std::vector<char>& skip) {
+void PenetrationGuard::build(const std::vector<Vec3>& x, std::size_t first, const std::vector<Vec3>& normal,
+                             const std::vector<double>& distance, const std::vector<int>& wallId, int nWalls,
+                             const std::vector<char>& skip) {
     planes_.clear();
     const double big = 1e300;
     for (int w = 0; w < nWalls; ++w) {
@@ -19,8 +19,11 @@ void PenetrationGuard::build(const std::vector<Vec3>& x, std::size_t first,
             if (wallId[first + k] != w) continue;
             const Vec3& xk = x[first + k];
             const double off = dot(xk, normal[k]) + distance[k];
-            if (!any) { p.n = normal[k]; p.offset = off; any = true; }
-            else if (mag2(normal[k] - p.n) > 1e-12 || std::abs(off - p.offset) > 1e-9 * (1.0 + std::abs(off)))
+            if (!any) {
+                p.n = normal[k];
+                p.offset = off;
+                any = true;
+            } else if (mag2(normal[k] - p.n) > 1e-12 || std::abs(off - p.offset) > 1e-9 * (1.0 + std::abs(off)))
                 planar = false;
             scale = std::max(scale, distance[k]);
             p.lo = {std::min(p.lo.x, xk.x), std::min(p.lo.y, xk.y), std::min(p.lo.z, xk.z)};

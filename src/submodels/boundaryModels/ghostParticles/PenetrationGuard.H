@@ -26,11 +26,11 @@ namespace sgf {
 class PenetrationGuard {
 public:
     struct Plane {
-        Vec3 n;          ///< unit normal, towards the soil
-        double offset;   ///< plane: dot(x, n) = offset
-        Vec3 lo, hi;     ///< box of the wall's particles (the layer the soil must not enter)
-        int wall = -1;   ///< wall id
-        Vec3 velocity;   ///< the wall's translation velocity
+        Vec3 n; ///< unit normal, towards the soil
+        double offset; ///< plane: dot(x, n) = offset
+        Vec3 lo, hi; ///< box of the wall's particles (the layer the soil must not enter)
+        int wall = -1; ///< wall id
+        Vec3 velocity; ///< the wall's translation velocity
     };
 
     /// Planes of the walls from their particles (x, normal, distance to the plane, wall id);
@@ -43,8 +43,7 @@ public:
     bool apply(Vec3& x, Vec3& v) const {
         bool hit = false;
         for (const Plane& p : planes_) {
-            if (x.x < p.lo.x || x.x > p.hi.x || x.y < p.lo.y || x.y > p.hi.y || x.z < p.lo.z || x.z > p.hi.z)
-                continue;
+            if (x.x < p.lo.x || x.x > p.hi.x || x.y < p.lo.y || x.y > p.hi.y || x.z < p.lo.z || x.z > p.hi.z) continue;
             const double d = dot(x, p.n) - p.offset;
             if (d >= 0.0) continue;
             x -= (2.0 * d) * p.n;
@@ -63,7 +62,11 @@ public:
     /// Move the plane of wall `wall` by d (a translating wall).
     void translate(int wall, const Vec3& d) {
         for (Plane& p : planes_)
-            if (p.wall == wall) { p.offset += dot(d, p.n); p.lo += d; p.hi += d; }
+            if (p.wall == wall) {
+                p.offset += dot(d, p.n);
+                p.lo += d;
+                p.hi += d;
+            }
     }
 
 private:

@@ -4,8 +4,7 @@
 
 namespace sgf {
 
-Periodic::Periodic(const Dictionary& d, const std::string& name, double)
-    : BoundaryModel(d, name) {
+Periodic::Periodic(const Dictionary& d, const std::string& name, double) : BoundaryModel(d, name) {
     d.checkKeywords({"type", "point", "normal", "period"});
     p_ = d.get<Vec3>("point");
     n_ = unitNormal(d);
@@ -15,8 +14,14 @@ Periodic::Periodic(const Dictionary& d, const std::string& name, double)
 
 std::vector<ImageTransform> Periodic::imageTransforms() const {
     ImageTransform lower, upper;
-    lower.point = p_; lower.normal = n_; lower.reflect = false; lower.shift = period_ * n_;
-    upper.point = p_ + period_ * n_; upper.normal = -1.0 * n_; upper.reflect = false; upper.shift = -period_ * n_;
+    lower.point = p_;
+    lower.normal = n_;
+    lower.reflect = false;
+    lower.shift = period_ * n_;
+    upper.point = p_ + period_ * n_;
+    upper.normal = -1.0 * n_;
+    upper.reflect = false;
+    upper.shift = -period_ * n_;
     upper.openAtPlane = true; // the soil is in [0, period): nothing real lies on the upper face
     return {lower, upper};
 }

@@ -7,20 +7,23 @@
 
 namespace sgf {
 
-DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double psiDeg,
-                                                          const std::string& matching) {
+DruckerPragerConstants DruckerPragerConstants::fromAngles(double phiDeg, double psiDeg, const std::string& matching) {
     auto coefficients = [&](double angDeg) { // (alpha, kappa) of the cone for an angle
         double a = 0, k = 0;
         const double ph = angDeg * M_PI / 180.0, t = std::tan(ph), s = std::sin(ph);
         if (matching == "planeStrain") {
             const double q = std::sqrt(9.0 + 12.0 * t * t);
-            a = t / q; k = 3.0 / q;
+            a = t / q;
+            k = 3.0 / q;
         } else if (matching == "outerCone") {
-            a = 2.0 * s / (std::sqrt(3.0) * (3.0 - s)); k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 - s));
+            a = 2.0 * s / (std::sqrt(3.0) * (3.0 - s));
+            k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 - s));
         } else if (matching == "innerCone") {
-            a = 2.0 * s / (std::sqrt(3.0) * (3.0 + s)); k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 + s));
+            a = 2.0 * s / (std::sqrt(3.0) * (3.0 + s));
+            k = 6.0 * std::cos(ph) / (std::sqrt(3.0) * (3.0 + s));
         } else { // shear: kappa = 1, alpha from the plane-strain ratio alpha/kappa = tan(phi)/3
-            a = t / 3.0; k = 1.0;
+            a = t / 3.0;
+            k = 1.0;
         }
         return std::make_pair(a, k);
     };
@@ -36,20 +39,25 @@ ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dga
     const double scale = sqrtJ2 > 0 ? 1.0 - G * dgamma / sqrtJ2 : 0.0;
     const double pNew = p - 3.0 * K * dp.alphaPsi * dgamma;
     r.sigma = scale * s;
-    r.sigma.xx += pNew; r.sigma.yy += pNew; r.sigma.zz += pNew;
+    r.sigma.xx += pNew;
+    r.sigma.yy += pNew;
+    r.sigma.zz += pNew;
     r.dEpsP = dp.kappa * dgamma;
     r.mode = 1;
     return r;
 }
 
-ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
-                                 const DruckerPragerConstants& dp, double c) {
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
+                                 double c) {
     ReturnResult r;
     const double p = trial.tr() / 3.0;
     const SymmTensor s = dev(trial);
     const double sqrtJ2 = std::sqrt(0.5 * ddot(s, s));
     const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * c;
-    if (f <= 0.0) { r.sigma = trial; return r; }
+    if (f <= 0.0) {
+        r.sigma = trial;
+        return r;
+    }
     const double dgamma = f / (G + 9.0 * dp.alpha * K * dp.alphaPsi);
     if (sqrtJ2 - G * dgamma >= 0.0 || dp.alpha <= 0.0) return coneReturn(s, p, sqrtJ2, dgamma, K, G, dp);
     // apex: hydrostatic stress at the cone tip
@@ -60,9 +68,8 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     return r;
 }
 
-ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
-                                 const DruckerPragerConstants& dp, const SofteningLaw& law,
-                                 double epsP0, int* iterations) {
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
+                                 const SofteningLaw& law, double epsP0, int* iterations) {
     ReturnResult r;
     const double p = trial.tr() / 3.0;
     const SymmTensor s = dev(trial);
@@ -70,18 +77,22 @@ ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
     const double c0 = law.c(epsP0);
     const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * c0;
     if (iterations) *iterations = 0;
-    if (f <= 0.0) { r.sigma = trial; return r; }
+    if (f <= 0.0) {
+        r.sigma = trial;
+        return r;
+    }
     const double Ge = G + 9.0 * dp.alpha * K * dp.alphaPsi;
-    auto g = [&](double x) {
-        return sqrtJ2 - Ge * x + 3.0 * dp.alpha * p - dp.kappa * law.c(epsP0 + dp.kappa * x);
-    };
+    auto g = [&](double x) { return sqrtJ2 - Ge * x + 3.0 * dp.alpha * p - dp.kappa * law.c(epsP0 + dp.kappa * x); };
     // bracket: g(0) = f > 0; c >= 0 gives g <= 0 at hi
     double lo = 0.0, hi = (sqrtJ2 + std::max(3.0 * dp.alpha * p, 0.0)) / Ge;
     double x = f / Ge, gx = g(x); // the perfectly plastic step as the first guess
     const double tol = 1e-12 * (sqrtJ2 + dp.kappa * c0 + std::abs(3.0 * dp.alpha * p));
     int it = 0;
     for (; it < 100 && std::abs(gx) > tol; ++it) {
-        if (gx > 0) lo = x; else hi = x;
+        if (gx > 0)
+            lo = x;
+        else
+            hi = x;
         const double dg = -Ge - dp.kappa * dp.kappa * law.Hp(epsP0 + dp.kappa * x);
         double xn = dg < 0 ? x - gx / dg : -1.0;
         if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi); // Newton left the bracket: bisect
@@ -115,9 +126,8 @@ DruckerPrager::DruckerPrager(const Dictionary& d, int dim, const std::vector<std
         softening_ = SofteningLaw::New(d.subDict("softening"));
         c_ = softening_->c(0.0);
     }
-    const std::string matching = d.getWordOrDefault(
-        "matching", {"planeStrain", "outerCone", "innerCone", "shear"},
-        dim == 2 ? "planeStrain" : "outerCone");
+    const std::string matching = d.getWordOrDefault("matching", {"planeStrain", "outerCone", "innerCone", "shear"},
+                                                    dim == 2 ? "planeStrain" : "outerCone");
     dp_ = DruckerPragerConstants::fromAngles(phi, psi, matching);
     if (d.found("mkz")) {
         if (!d.isDict("mkz")) d.error("mkz", "expected a sub-dictionary mkz { a ...; b ...; d ...; }");

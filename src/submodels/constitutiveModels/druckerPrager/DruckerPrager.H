@@ -67,7 +67,7 @@ struct DruckerPragerConstants {
 struct ReturnResult {
     SymmTensor sigma;
     double dEpsP = 0; ///< increment of the accumulated equivalent plastic strain
-    int mode = 0;     ///< 0 elastic, 1 cone, 2 apex
+    int mode = 0; ///< 0 elastic, 1 cone, 2 apex
 };
 
 /// The smooth-cone return of the trial (deviator s, pressure p, sqrt(J2) of s) for the
@@ -76,14 +76,13 @@ ReturnResult coneReturn(const SymmTensor& s, double p, double sqrtJ2, double dga
                         const DruckerPragerConstants& dp);
 
 /// Rate-independent return mapping of a trial stress (perfect plasticity, cohesion c).
-ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
-                                 const DruckerPragerConstants& dp, double c);
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
+                                 double c);
 
 /// Rate-independent return mapping with a softening cohesion c(epsP) from epsP0;
 /// `iterations` (if given) receives the Newton/bisection iteration count.
-ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G,
-                                 const DruckerPragerConstants& dp, const SofteningLaw& law,
-                                 double epsP0, int* iterations = nullptr);
+ReturnResult druckerPragerReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
+                                 const SofteningLaw& law, double epsP0, int* iterations = nullptr);
 
 class DruckerPrager : public ConstitutiveModel {
 public:

@@ -23,12 +23,15 @@ public:
 };
 
 /// Elastic trial stress: sigma + Jaumann rotation + 2G de + K dev I over dt.
-inline SymmTensor elasticTrial(const SymmTensor& s, const SymmTensor& d, const Vec3& w, double dt,
-                               double K, double G) {
+inline SymmTensor elasticTrial(const SymmTensor& s, const SymmTensor& d, const Vec3& w, double dt, double K, double G) {
     SymmTensor t = s + jaumannIncrement(s, w, dt);
     const double dv = d.tr() * dt, g2 = 2.0 * G * dt, lam = K * dv - g2 * d.tr() / 3.0;
-    t.xx += g2 * d.xx + lam; t.yy += g2 * d.yy + lam; t.zz += g2 * d.zz + lam;
-    t.xy += g2 * d.xy; t.xz += g2 * d.xz; t.yz += g2 * d.yz;
+    t.xx += g2 * d.xx + lam;
+    t.yy += g2 * d.yy + lam;
+    t.zz += g2 * d.zz + lam;
+    t.xy += g2 * d.xy;
+    t.xz += g2 * d.xz;
+    t.yz += g2 * d.yz;
     return t;
 }
 

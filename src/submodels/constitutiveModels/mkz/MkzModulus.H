@@ -53,8 +53,7 @@ public:
     /// Tangent shear modulus of particle i for the coming step of length dt (strain rate
     /// f.strainRate[i]); advances its strain, reversal point and branch. G0 elastic modulus,
     /// cRatio = c(epsP)/c(0), tauF = tau_f,oct at the current stress.
-    double step(const State& s, const ParticleFields& f, int i, double dt, double G0, double cRatio,
-                double tauF) const;
+    double step(const State& s, const ParticleFields& f, int i, double dt, double G0, double cRatio, double tauF) const;
     double a() const { return a_; }
     double b() const { return b_; }
 

@@ -7,8 +7,8 @@
 namespace sgf {
 
 ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
-                                const SofteningLaw& law, double epsP0, double dt, double gamma1,
-                                double gamma2, int* iterations) {
+                                const SofteningLaw& law, double epsP0, double dt, double gamma1, double gamma2,
+                                int* iterations) {
     if (iterations) *iterations = 0;
     if (!(gamma1 > 0) || !(dt > 0)) return druckerPragerReturn(trial, K, G, dp, law, epsP0, iterations);
     ReturnResult r;
@@ -16,7 +16,10 @@ ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, con
     const SymmTensor s = dev(trial);
     const double sqrtJ2 = std::sqrt(0.5 * ddot(s, s));
     const double f = sqrtJ2 + 3.0 * dp.alpha * p - dp.kappa * law.c(epsP0);
-    if (f <= 0.0) { r.sigma = trial; return r; }
+    if (f <= 0.0) {
+        r.sigma = trial;
+        return r;
+    }
     const double Ge = G + 9.0 * dp.alpha * K * dp.alphaPsi;
     const double q0 = sqrtJ2 + 3.0 * dp.alpha * p; // > kappa c >= 0 here
     // Eq. 3-41 and its derivative (docs/theory.md Eq. 6.2, 6.3)
@@ -32,7 +35,10 @@ ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, con
     const double tol = 1e-12 * q0;
     int it = 0;
     for (; it < 200 && std::abs(Fx) > tol; ++it) {
-        if (Fx > 0) lo = x; else hi = x;
+        if (Fx > 0)
+            lo = x;
+        else
+            hi = x;
         double xn = dF < 0 ? x - Fx / dF : -1.0;
         if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
         x = xn;
@@ -46,8 +52,8 @@ ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, con
 }
 
 ViscoplasticDruckerPrager::ViscoplasticDruckerPrager(const Dictionary& d, int dim)
-    : DruckerPrager(d, dim, {"gamma1", "gamma2"}), gamma1_(d.get<double>("gamma1")),
-      gamma2_(d.get<double>("gamma2")), constant_(cohesion()) {
+    : DruckerPrager(d, dim, {"gamma1", "gamma2"}), gamma1_(d.get<double>("gamma1")), gamma2_(d.get<double>("gamma2")),
+      constant_(cohesion()) {
     if (gamma1_ < 0) d.error("gamma1", "the viscosity time must be >= 0 (0: rate independent)");
     if (!(gamma2_ > 0)) d.error("gamma2", "the rate exponent must be > 0");
 }

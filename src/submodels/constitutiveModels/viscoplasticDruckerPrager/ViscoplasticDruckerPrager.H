@@ -40,8 +40,8 @@ namespace sgf {
 
 /// One viscoplastic return over dt from epsP0 (Eq. 3-41); `iterations` receives the count.
 ReturnResult viscoplasticReturn(const SymmTensor& trial, double K, double G, const DruckerPragerConstants& dp,
-                                const SofteningLaw& law, double epsP0, double dt, double gamma1,
-                                double gamma2, int* iterations = nullptr);
+                                const SofteningLaw& law, double epsP0, double dt, double gamma1, double gamma2,
+                                int* iterations = nullptr);
 
 class ViscoplasticDruckerPrager : public DruckerPrager {
 public:

@@ -29,8 +29,10 @@ public:
     void step(IntegrableSystem& s, double dt) override {
         // rates at n: v, rho, sigma predicted from n-1/2 with the rates of step n-1
         // (the first step has no half-step state yet: rates at 0)
-        if (dtPrev_ > 0) s.computeRatesAhead(0.5 * dtPrev_);
-        else s.computeRates();
+        if (dtPrev_ > 0)
+            s.computeRatesAhead(0.5 * dtPrev_);
+        else
+            s.computeRates();
         const double dtKick = 0.5 * (dtPrev_ + dt);
         // v, rho: n-1/2 -> n+1/2 (the first step: 0 -> 1/2); sigma over the same interval;
         // then x^n -> x^{n+1}

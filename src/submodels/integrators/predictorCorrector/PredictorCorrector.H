@@ -21,16 +21,16 @@ public:
     explicit PredictorCorrector(const Dictionary& d) { d.checkKeywords({"type"}); }
     void step(IntegrableSystem& s, double dt) override {
         s.saveState();
-        s.computeRates();      // rates at n
-        s.drift(0.5 * dt);     // x^{n+1/2} = x^n + dt/2 v^n
-        s.kick(0.5 * dt);      // v, rho at n+1/2
-        s.updateStressSplit(0.5 * dt, false);  // Eq. 3-58
-        s.computeRates();      // rates at n+1/2
+        s.computeRates(); // rates at n
+        s.drift(0.5 * dt); // x^{n+1/2} = x^n + dt/2 v^n
+        s.kick(0.5 * dt); // v, rho at n+1/2
+        s.updateStressSplit(0.5 * dt, false); // Eq. 3-58
+        s.computeRates(); // rates at n+1/2
         s.keepMidpointStress();
-        s.restoreState();      // v, rho, sigma back to n
-        s.kick(dt);            // n -> n+1 with the mid-point rates
-        s.updateStressSplit(dt, true);         // Eq. 3-59d: the half-step stress is rotated
-        s.drift(0.5 * dt);     // x^{n+1} = x^{n+1/2} + dt/2 v^{n+1} (trapezoidal in v)
+        s.restoreState(); // v, rho, sigma back to n
+        s.kick(dt); // n -> n+1 with the mid-point rates
+        s.updateStressSplit(dt, true); // Eq. 3-59d: the half-step stress is rotated
+        s.drift(0.5 * dt); // x^{n+1} = x^{n+1/2} + dt/2 v^{n+1} (trapezoidal in v)
     }
 };
 

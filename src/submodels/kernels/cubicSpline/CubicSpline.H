@@ -24,12 +24,18 @@ public:
     double norm() const { return norm_; }
     static double w(double q) {
         if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-        if (q < 2.0) { const double t = 2.0 - q; return 0.25 * t * t * t; }
+        if (q < 2.0) {
+            const double t = 2.0 - q;
+            return 0.25 * t * t * t;
+        }
         return 0.0;
     }
     static double dwdq(double q) {
         if (q < 1.0) return -3.0 * q + 2.25 * q * q;
-        if (q < 2.0) { const double t = 2.0 - q; return -0.75 * t * t; }
+        if (q < 2.0) {
+            const double t = 2.0 - q;
+            return -0.75 * t * t;
+        }
         return 0.0;
     }
 

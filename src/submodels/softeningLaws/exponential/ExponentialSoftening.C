@@ -3,7 +3,6 @@
 
 namespace sgf {
 
-SGF_REGISTER(SofteningLaw, ExponentialSoftening, "exponential",
-             "cohesion decays exponentially to its residual")
+SGF_REGISTER(SofteningLaw, ExponentialSoftening, "exponential", "cohesion decays exponentially to its residual")
 
 } // namespace sgf

@@ -21,8 +21,7 @@ namespace sgf {
 class ExponentialSoftening : public SofteningLaw {
 public:
     explicit ExponentialSoftening(const Dictionary& d)
-        : cf_(d.get<double>("cPeak")), cr_(d.getOrDefault<double>("cResidual", 0.0)),
-          eta_(d.get<double>("eta")) {
+        : cf_(d.get<double>("cPeak")), cr_(d.getOrDefault<double>("cResidual", 0.0)), eta_(d.get<double>("eta")) {
         d.checkKeywords({"type", "cPeak", "cResidual", "eta"});
         if (cf_ < 0) d.error("cPeak", "the peak cohesion must be >= 0");
         if (cr_ < 0 || cr_ > cf_) d.error("cResidual", "the residual cohesion must lie in [0, cPeak]");

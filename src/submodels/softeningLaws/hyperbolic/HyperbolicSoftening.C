@@ -3,7 +3,6 @@
 
 namespace sgf {
 
-SGF_REGISTER(SofteningLaw, HyperbolicSoftening, "hyperbolic",
-             "hyperbolic softening of the cohesion (Lo 1972)")
+SGF_REGISTER(SofteningLaw, HyperbolicSoftening, "hyperbolic", "hyperbolic softening of the cohesion (Lo 1972)")
 
 } // namespace sgf

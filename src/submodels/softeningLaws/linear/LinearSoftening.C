@@ -3,7 +3,6 @@
 
 namespace sgf {
 
-SGF_REGISTER(SofteningLaw, LinearSoftening, "linear",
-             "cohesion falls linearly with plastic strain to its residual")
+SGF_REGISTER(SofteningLaw, LinearSoftening, "linear", "cohesion falls linearly with plastic strain to its residual")
 
 } // namespace sgf

@@ -21,8 +21,7 @@ namespace sgf {
 class LinearSoftening : public SofteningLaw {
 public:
     explicit LinearSoftening(const Dictionary& d)
-        : cf_(d.get<double>("cPeak")), hp_(d.get<double>("Hp")),
-          cr_(d.getOrDefault<double>("cResidual", 0.0)) {
+        : cf_(d.get<double>("cPeak")), hp_(d.get<double>("Hp")), cr_(d.getOrDefault<double>("cResidual", 0.0)) {
         d.checkKeywords({"type", "cPeak", "Hp", "cResidual"});
         if (cf_ < 0) d.error("cPeak", "the peak cohesion must be >= 0");
         if (hp_ > 0) d.error("Hp", "a softening slope must be <= 0 (hardening is not supported)");

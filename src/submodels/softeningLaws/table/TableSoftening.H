@@ -26,8 +26,9 @@ public:
         d.checkKeywords({"type", "epsilonP", "c"});
         if (e_.empty()) d.error("epsilonP", "expected at least one point");
         if (c_.size() != e_.size())
-            d.error("c", "expected " + std::to_string(e_.size()) + " values, one per epsilonP point, got " +
-                             std::to_string(c_.size()));
+            d.error("c",
+                    "expected " + std::to_string(e_.size()) + " values, one per epsilonP point, got " +
+                        std::to_string(c_.size()));
         for (std::size_t k = 0; k < e_.size(); ++k) {
             if (k > 0 && !(e_[k] > e_[k - 1])) d.error("epsilonP", "the strains must increase strictly");
             if (c_[k] < 0) d.error("c", "the cohesion must be >= 0");

@@ -19,7 +19,8 @@ ArtificialStress::ArtificialStress(const Dictionary& d) {
 
 std::string ArtificialStress::describe() const {
     std::ostringstream s;
-    s << "artificialStress (epsilon " << epsilon_ << ", n " << n_ << (removeMeanField_ ? ", mean field removed" : "") << ")";
+    s << "artificialStress (epsilon " << epsilon_ << ", n " << n_ << (removeMeanField_ ? ", mean field removed" : "")
+      << ")";
     return s.str();
 }
 

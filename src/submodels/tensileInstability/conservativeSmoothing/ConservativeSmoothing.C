@@ -24,8 +24,7 @@ Vec3 ConservativeSmoothing::gradientTimes(const ParticleFields& f, int i, int j,
     // W_yz = spin.x, as jaumannIncrement reads them)
     const SymmTensor D = 0.5 * (f.strainRate[i] + f.strainRate[j]);
     const Vec3 w = 0.5 * (f.spin[i] + f.spin[j]);
-    return {D.xx * d.x + (D.xy + w.z) * d.y + (D.xz + w.y) * d.z,
-            (D.xy - w.z) * d.x + D.yy * d.y + (D.yz + w.x) * d.z,
+    return {D.xx * d.x + (D.xy + w.z) * d.y + (D.xz + w.y) * d.z, (D.xy - w.z) * d.x + D.yy * d.y + (D.yz + w.x) * d.z,
             (D.xz - w.y) * d.x + (D.yz - w.x) * d.y + D.zz * d.z};
 }
 
@@ -53,8 +52,8 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
                     if (w.kind != BoundaryKind::ghost) continue; // a repulsive wall only pushes
                     const Vec3& n = (*in.wallNormal)[j - wallBegin];
                     const double dB = (*in.wallDistance)[j - wallBegin];
-                    const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], f.v[j], n, dot(r, n) - dB, dB,
-                                                                  w.betaMax, w.noSlip, in.dMin);
+                    const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], f.v[j], n, dot(r, n) - dB, dB, w.betaMax,
+                                                                  w.noSlip, in.dMin);
                     Vec3 e = vg - f.v[i];
                     if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
                     dv += (f.m[j] / f.rho[i] * W(r2)) * e;
@@ -70,8 +69,8 @@ void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, co
             dv_[i] = alpha_ * dv;
             drho_[i] = alpha_ * dr;
         }
-    // applied once every increment is known (the sums read the neighbours' old values),
-    // each thread on its own range as everywhere else
+        // applied once every increment is known (the sums read the neighbours' old values),
+        // each thread on its own range as everywhere else
 #pragma omp parallel num_threads(T)
     for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads())
         for (long i = ranges[t]; i < ranges[t + 1]; ++i) {

@@ -38,8 +38,9 @@ TEST(DictionaryErrors, MissingSemicolonAfterMultiLineValueIsFoundWhenReading) {
     const std::string path = dictData("invalid/missingSemicolonList");
     const auto d = Dictionary::fromFile(path);
     EXPECT_HAS(inputErrorOf([&] { d.get<std::vector<Vec3>>("vertices"); }),
-               path + ":7: keyword 'vertices': unexpected 'convertToMeters' after the list (missing ';' after "
-                      "entry 'vertices'?)");
+               path +
+                   ":7: keyword 'vertices': unexpected 'convertToMeters' after the list (missing ';' after "
+                   "entry 'vertices'?)");
     EXPECT_HAS(inputErrorOf([&] { d.get<double>("convertToMeters"); }),
                "'convertToMeters' appears inside the value of entry 'vertices' at " + path +
                    ":7: missing ';' before it?");
@@ -106,8 +107,8 @@ TEST(DictionaryErrors, TypeMismatch) {
     EXPECT_HAS(inputErrorOf([&] { c.get<double>("phi"); }),
                "invalid/typeMismatch:6: keyword 'phi' in 'soil/constitutive': expected a number, found 'abc'");
 
-    const auto t = Dictionary::fromString("n 1.5;\nw abc;\nv (1 2);\nl (1 x 3);\ns (1 2 3);\nq;\nbig 3000000000;\n",
-                                          "constant/x");
+    const auto t =
+        Dictionary::fromString("n 1.5;\nw abc;\nv (1 2);\nl (1 x 3);\ns (1 2 3);\nq;\nbig 3000000000;\n", "constant/x");
     EXPECT_HAS(inputErrorOf([&] { t.get<int>("n"); }), "constant/x:1: keyword 'n': expected an integer, found '1.5'");
     EXPECT_HAS(inputErrorOf([&] { t.get<bool>("w"); }), "constant/x:2: keyword 'w': expected on|off");
     EXPECT_HAS(inputErrorOf([&] { t.get<Vec3>("v"); }), "expected a vector of 3 numbers (x y z), found '(1 2)'");
@@ -117,7 +118,8 @@ TEST(DictionaryErrors, TypeMismatch) {
                "constant/x:4: keyword 'l': expected a number (list element), found 'x'");
     EXPECT_HAS(inputErrorOf([&] { t.get<std::vector<double>>("n"); }), "expected a list of numbers");
     EXPECT_HAS(inputErrorOf([&] { t.get<std::string>("v"); }), "expected a word or a quoted string, found '(1 2)'");
-    EXPECT_HAS(inputErrorOf([&] { t.get<double>("q"); }), "constant/x:6: keyword 'q': expected a number, found nothing");
+    EXPECT_HAS(inputErrorOf([&] { t.get<double>("q"); }),
+               "constant/x:6: keyword 'q': expected a number, found nothing");
     EXPECT_HAS(inputErrorOf([&] { t.get<int>("big"); }), "expected an integer in [");
     EXPECT_EQ(t.get<long>("big"), 3000000000L);
     EXPECT_HAS(inputErrorOf([&] { t.get<std::vector<int>>("big"); }), "expected a list of integers");
@@ -173,13 +175,14 @@ TEST(DictionaryErrors, ErrorMethodLocatesTheKeyword) {
 
 TEST(DictionaryErrors, ErrorAtOneElementOfAList) {
     const auto d = Dictionary::fromString("points 3\n(\n    (0 0 0)\n    (1 0 0) (2 0\n 0)\n);\n"
-                                          "n (1\n 2);\nsoil { x 1; }\n", "pd");
+                                          "n (1\n 2);\nsoil { x 1; }\n",
+                                          "pd");
     EXPECT_EQ(d.elementPos("points", 0).line, 3);
     EXPECT_EQ(d.elementPos("points", 1).line, 4);
     EXPECT_EQ(d.elementPos("points", 2).line, 4); // where the element starts
     EXPECT_EQ(d.elementPos("points", 3).line, 1); // no such element: the keyword
     EXPECT_EQ(d.elementPos("n", 1).line, 8);
-    EXPECT_EQ(d.elementPos("soil", 0).line, 9);   // not a list
+    EXPECT_EQ(d.elementPos("soil", 0).line, 9); // not a list
     EXPECT_EQ(inputErrorOf([&] { d.errorAt(d.elementPos("points", 1), "points", "far off"); }),
               "pd:4: keyword 'points': far off");
 }

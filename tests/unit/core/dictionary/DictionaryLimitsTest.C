@@ -41,7 +41,8 @@ TEST(DictionaryLimits, ExpansionsThatDoubleLevelAfterLevelAreRefused) {
     EXPECT_HAS(parseError(text), "$ expansions copied more than 1000000 tokens");
     std::string dicts = "d0 { x 1; y 2; }\n";
     for (int k = 1; k <= 40; ++k)
-        dicts += "d" + std::to_string(k) + " { p $d" + std::to_string(k - 1) + "; q $d" + std::to_string(k - 1) + "; }\n";
+        dicts +=
+            "d" + std::to_string(k) + " { p $d" + std::to_string(k - 1) + "; q $d" + std::to_string(k - 1) + "; }\n";
     EXPECT_HAS(parseError(dicts), "$ expansions copied more than");
 }
 
@@ -79,11 +80,15 @@ TEST(DictionaryLimits, LongPatternKeysMatchNothingInsteadOfOverflowing) {
 TEST(DictionaryVariables, UnusedUnknownEntriesAreErrorsUsedOnesVariables) {
     // gravity renamed to g or gravityVector: no longer taken for a user variable
     const auto g = Dictionary::fromString("kernel 1;\ng (0 -9.81 0);\n", "cloudProperties");
-    EXPECT_HAS(sgfTest::inputErrorOf([&] { g.checkKeywordsAllowingVariables({"kernel", "gravity"}); }),
+    EXPECT_HAS(sgfTest::inputErrorOf([&] {
+                   g.checkKeywordsAllowingVariables({"kernel", "gravity"});
+               }),
                "cloudProperties:2: unknown keyword 'g': it is no keyword here, and no $g uses it");
     // a near-miss: "did you mean"
     const auto near = Dictionary::fromString("gravty (0 -9.81 0);\n", "cloudProperties");
-    EXPECT_HAS(sgfTest::inputErrorOf([&] { near.checkKeywordsAllowingVariables({"kernel", "gravity"}); }),
+    EXPECT_HAS(sgfTest::inputErrorOf([&] {
+                   near.checkKeywordsAllowingVariables({"kernel", "gravity"});
+               }),
                "did you mean 'gravity'?");
     // used by $dx (also inside #eval): a variable
     const auto v = Dictionary::fromString("dx 2;\nL #eval{ 10*$dx };\nkernel $dx;\n");

@@ -59,8 +59,8 @@ TEST(DictionaryMacros, SlashPathStartsInTheCurrentDictionary) {
 }
 
 TEST(DictionaryMacros, MergeDictionaryAtKeywordPosition) {
-    const auto d = Dictionary::fromString(
-        "b { c 2; d 1; e { f 3; g 4; } }\nm { $b; c 5; e { g 6; } }\nn { c 0; $b; }\n");
+    const auto d =
+        Dictionary::fromString("b { c 2; d 1; e { f 3; g 4; } }\nm { $b; c 5; e { g 6; } }\nn { c 0; $b; }\n");
     const auto& m = d.subDict("m");
     EXPECT_EQ(m.keys(), (std::vector<std::string>{"c", "d", "e"})); // overridden in place
     EXPECT_DOUBLE_EQ(m.get<double>("c"), 5);
@@ -82,8 +82,8 @@ TEST(DictionaryMacros, DictionaryAsAWholeValueIsCopied) {
 }
 
 TEST(DictionaryMacros, RemoveAndInputMode) {
-    const auto d = Dictionary::fromString(
-        "#inputMode merge\na 1; b 2; c 3; d 4;\n#remove a\n#remove (b \"c\")\na 5;\n");
+    const auto d =
+        Dictionary::fromString("#inputMode merge\na 1; b 2; c 3; d 4;\n#remove a\n#remove (b \"c\")\na 5;\n");
     EXPECT_EQ(d.keys(), (std::vector<std::string>{"d", "a"}));
     EXPECT_DOUBLE_EQ(d.get<double>("a"), 5); // not a duplicate once removed
     EXPECT_HAS(parseError("#inputMode\n"), "#inputMode: expected");
@@ -197,8 +197,8 @@ TEST(DictionaryInclude, EnvironmentVariablesInFileNames) {
     EXPECT_FALSE(d.get<bool>("dilatant"));
     // without FOAM_CASE set, $FOAM_CASE is the folder above the top file's folder
     ::unsetenv("FOAM_CASE");
-    const auto e = Dictionary::fromString("#include \"$FOAM_CASE/valid/include/moreDefaults\"\n",
-                                          dictData("valid/top"));
+    const auto e =
+        Dictionary::fromString("#include \"$FOAM_CASE/valid/include/moreDefaults\"\n", dictData("valid/top"));
     EXPECT_FALSE(e.get<bool>("dilatant"));
     // a case's constant/ dictionary including $FOAM_CASE/system/..., read by a relative name from
     // the case folder (as the solver does): the name is absolute, not relative to constant/
@@ -211,7 +211,10 @@ TEST(DictionaryInclude, EnvironmentVariablesInFileNames) {
         std::ofstream(dir / "constant" / "props") << "#include \"$FOAM_CASE/system/shared\"\nP $width;\n";
         struct Back { // back to the working folder and rid of the case, even if the read throws
             fs::path here, dir;
-            ~Back() { fs::current_path(here); fs::remove_all(dir); }
+            ~Back() {
+                fs::current_path(here);
+                fs::remove_all(dir);
+            }
         } back{fs::current_path(), dir};
         fs::current_path(dir);
         EXPECT_DOUBLE_EQ(Dictionary::fromFile("constant/props").get<double>("P"), 0.04);

@@ -50,8 +50,8 @@ TEST(DictionaryParse, FoamFileHeaderIsAnOrdinaryEntry) {
 }
 
 TEST(DictionaryParse, SubDictionariesScopeAndOrder) {
-    const auto d = Dictionary::fromString(
-        "soil\n{\n  rho 2000;\n  constitutive { phi 30; c 0; }\n  nu 0.3;\n}\nz 1;\n", "constant/cloudProperties");
+    const auto d = Dictionary::fromString("soil\n{\n  rho 2000;\n  constitutive { phi 30; c 0; }\n  nu 0.3;\n}\nz 1;\n",
+                                          "constant/cloudProperties");
     EXPECT_EQ(d.keys(), (std::vector<std::string>{"soil", "z"}));
     const auto& soil = d.subDict("soil");
     EXPECT_EQ(soil.scope(), "soil");
@@ -90,8 +90,8 @@ TEST(DictionaryParse, CommentsAndLineNumbers) {
 }
 
 TEST(DictionaryParse, WordsWithParenthesesAndEmptyValues) {
-    const auto d = Dictionary::fromString(
-        "div(phi,U) Gauss linear;\n\"(U|k)\" smooth;\nflag;\n;\ngeom 2D;\nminus -;\n");
+    const auto d =
+        Dictionary::fromString("div(phi,U) Gauss linear;\n\"(U|k)\" smooth;\nflag;\n;\ngeom 2D;\nminus -;\n");
     EXPECT_TRUE(d.found("div(phi,U)"));
     EXPECT_EQ(d.stream("div(phi,U)").size(), 2u);
     EXPECT_TRUE(d.found("(U|k)"));
@@ -137,8 +137,8 @@ TEST(DictionaryParse, ListsOfNumbersWordsAndVectors) {
 }
 
 TEST(DictionaryParse, NestedListRawStream) {
-    const auto d = Dictionary::fromString(
-        "blocks\n(\n    hex (0 1 2 3 4 5 6 7) zone (10 10 1) simpleGrading (1 1 1)\n);\n");
+    const auto d =
+        Dictionary::fromString("blocks\n(\n    hex (0 1 2 3 4 5 6 7) zone (10 10 1) simpleGrading (1 1 1)\n);\n");
     const auto& t = d.stream("blocks");
     ASSERT_EQ(t.size(), 25u);
     EXPECT_TRUE(t[0].isPunct('('));
@@ -200,9 +200,9 @@ TEST(DictionaryParse, CopiesAreDeep) {
 
 TEST(DictionaryParse, OpenFoamMultiLineLayouts) {
     // from OpenFOAM's own templates (blockMeshDict, mixtureAdiabaticFlameTDict)
-    const auto d = Dictionary::fromString(
-        "boxMesh\n(10 10 1)\nsimpleGrading (1 1 1);\n"
-        "reactants\n3\n(\n    H2 0.29577\n    O2 0.14788\n    N2 0.55635\n)\nhydrogen;\n");
+    const auto d =
+        Dictionary::fromString("boxMesh\n(10 10 1)\nsimpleGrading (1 1 1);\n"
+                               "reactants\n3\n(\n    H2 0.29577\n    O2 0.14788\n    N2 0.55635\n)\nhydrogen;\n");
     EXPECT_EQ(d.stream("boxMesh").size(), 11u);
     EXPECT_EQ(d.stream("reactants").size(), 10u);
 }

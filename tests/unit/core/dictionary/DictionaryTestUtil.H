@@ -12,9 +12,7 @@ namespace sgfTest {
 template <class F> std::string inputErrorOf(F&& f) {
     try {
         f();
-    } catch (const sgf::InputError& e) {
-        return e.what();
-    }
+    } catch (const sgf::InputError& e) { return e.what(); }
     return "<no error>";
 }
 
@@ -23,9 +21,7 @@ inline std::string parseError(const std::string& text, const std::string& name =
     return inputErrorOf([&] { sgf::Dictionary::fromString(text, name); });
 }
 
-inline std::string dictData(const std::string& rel) {
-    return std::string(SGF_TEST_DATA) + "/dictionary/" + rel;
-}
+inline std::string dictData(const std::string& rel) { return std::string(SGF_TEST_DATA) + "/dictionary/" + rel; }
 
 } // namespace sgfTest
 

@@ -61,7 +61,8 @@ TEST(DictionaryWrite, ToStringFormat) {
               "}\n\n"
               "\"odd key\"       2;\n"
               "empty;\n");
-    EXPECT_EQ(d.subDict("s").toString(1), "    b               (1 2 3);\n    t\n    {\n        c               \"x y\";\n    }\n");
+    EXPECT_EQ(d.subDict("s").toString(1),
+              "    b               (1 2 3);\n    t\n    {\n        c               \"x y\";\n    }\n");
 }
 
 TEST(DictionaryWrite, SetSetDictAndRemove) {
@@ -100,8 +101,8 @@ TEST(DictionaryWrite, SetSetDictAndRemove) {
 }
 
 TEST(DictionaryWrite, FoamHeaderIsValidOpenFoamText) {
-    const std::string h = sgf::foamHeader("dictionary", "cloudProperties", "ascii", "constant",
-                                          "LSB;label=32;scalar=64");
+    const std::string h =
+        sgf::foamHeader("dictionary", "cloudProperties", "ascii", "constant", "LSB;label=32;scalar=64");
     EXPECT_EQ(h.rfind("/*---", 0), 0u);
     EXPECT_NE(h.find("// * * * * "), std::string::npos);
     Dictionary body;

@@ -18,7 +18,8 @@ namespace {
 /// A case folder with time folder 0 and a controlDict of `entries` (plus defaults not given).
 fs::path makeCase(const std::string& entries) {
     static int n = 0;
-    const fs::path c = fs::temp_directory_path() / ("sgfTimeTest" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    const fs::path c =
+        fs::temp_directory_path() / ("sgfTimeTest" + std::to_string(::getpid()) + "_" + std::to_string(n++));
     fs::remove_all(c);
     fs::create_directories(c / "system");
     fs::create_directories(c / "0");
@@ -26,8 +27,13 @@ fs::path makeCase(const std::string& entries) {
     auto add = [&](const std::string& key, const std::string& value) {
         if (text.find(key + " ") == std::string::npos) text += key + " " + value + ";\n";
     };
-    add("startFrom", "startTime"); add("startTime", "0"); add("endTime", "0.05"); add("deltaT", "1e-4");
-    add("writeControl", "adjustableRunTime"); add("writeInterval", "0.01"); add("adjustTimeStep", "yes");
+    add("startFrom", "startTime");
+    add("startTime", "0");
+    add("endTime", "0.05");
+    add("deltaT", "1e-4");
+    add("writeControl", "adjustableRunTime");
+    add("writeInterval", "0.01");
+    add("adjustTimeStep", "yes");
     std::ofstream(c / "system" / "controlDict") << text;
     return c;
 }
@@ -126,7 +132,9 @@ TEST(TimeNames, CollidingNamesGetMoreDigitsAndNeverTheStartTimes) {
     EXPECT_EQ(tz.writeName(), "1e-20");
     fs::remove_all(z);
 }
-TEST(TimeSettings, TinyMaxDeltaTIsAnError) { EXPECT_HAS(errorOf("maxDeltaT 1e-300;\n"), "maxDeltaT 1e-300 s is below minDeltaT"); }
+TEST(TimeSettings, TinyMaxDeltaTIsAnError) {
+    EXPECT_HAS(errorOf("maxDeltaT 1e-300;\n"), "maxDeltaT 1e-300 s is below minDeltaT");
+}
 
 TEST(TimeSettings, BadEditDuringARunKeepsEveryOldSetting) {
     const fs::path c = makeCase("maxCo 0.3;\n");
