@@ -1,11 +1,17 @@
 """Read sphGeoFoam case output (OpenFOAM lagrangian clouds, ascii or binary) with numpy.
 
-    import sys; sys.path.insert(0, os.path.join(os.environ['SGF_PROJECT_DIR'], 'etc', 'python'))
+A tutorial's validation script finds this module with the same two lines (SGF_PROJECT_DIR, which
+etc/bashrc sets, or else the project that holds the script: tutorials/<name>/validation/):
+
+    sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))
     import sgfcase
     times = sgfcase.times('.')                       # [(0.0, '0'), (0.05, '0.05'), ...]
     c = sgfcase.read_cloud('.', times[-1][1])        # dict: 'positions' (N,3), 'U' (N,3), 'epsilonP' (N,) ...
     d = sgfcase.read_dat('postProcessing/front/0/runout.dat')   # columns as a 2-D array
     t, v = sgfcase.read_probe('postProcessing/tip/0/displacement')  # v: (times, probes, components)
+    dx = sgfcase.entry('0/uniform/lagrangian/soil/cloudProperties', 'particleSpacing')  # 0.005
+    plt = sgfcase.pyplot()                           # matplotlib.pyplot, headless (Agg)
 """
 import os
 import re
@@ -89,9 +95,56 @@ def read_cloud(case, time_name, cloud='soil'):
     return out
 
 
+def read_rows(path):
+    """The rows of a whitespace table as lists of words, blank lines and lines starting with '#'
+    left out (for tables with words in them, such as a tutorial's validation/results.txt)."""
+    return [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+
+
 def read_dat(path):
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
-    return np.array(rows, dtype=float)
+    """A table of numbers (a function object's .dat, a validation/*.txt) as a 2-D array, one row a
+    line; blank lines and lines starting with '#' are left out."""
+    return np.array(read_rows(path), dtype=float)
+
+
+def entry(path, key, default=None):
+    """The value of the simple entry `key value;` of an OpenFOAM dictionary file: a float when it is
+    a number, else its text. Comments (// and /* */) are skipped; the entry has to start its line
+    (a top-level entry as written, not one inside a one-line sub-dictionary). An #eval, a $variable
+    or a sub-dictionary is no simple entry (ValueError): read what the run recorded instead, e.g.
+    particleSpacing [m] in <case>/0/uniform/lagrangian/soil/cloudProperties. Without the file or the
+    entry: default, or KeyError when there is none."""
+    try:
+        text = open(path).read()
+    except OSError:
+        if default is not None:
+            return default
+        raise KeyError('%s: no such file (looking for %s)' % (path, key))
+    text = re.sub(r'/\*.*?\*/|//[^\n]*', ' ', text, flags=re.S)   # comments, whichever opens first
+    m = re.search(r'^\s*%s\s+([^;]*?)\s*;' % re.escape(key), text, re.M)
+    if not m:
+        if default is not None:
+            return default
+        raise KeyError('%s: no entry %s' % (path, key))
+    value = m.group(1)
+    if value.startswith('#') or '$' in value or '{' in value:
+        raise ValueError('%s: %s %s is no simple entry (read what the run recorded)' % (path, key, value))
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
+def runout_front(x, dx, reach=None):
+    """The run-out of a deposit: the furthest particle with at least two others within 1.5 dx, plus
+    half a spacing (a few grains that run ahead on their own are not the deposit, as in the
+    experiments). x: the coordinates the neighbours are counted in, (N,3), or x[:, :2] for a plane
+    case; reach: each particle's distance along the run-out (default x[:, 0]; the radius for an
+    axisymmetric collapse)."""
+    from scipy.spatial import cKDTree
+    crowd = np.array([len(n) - 1 for n in cKDTree(x).query_ball_point(x, 1.5 * dx)])
+    reach = x[:, 0] if reach is None else reach
+    return reach[crowd >= 2].max() + 0.5 * dx
 
 
 def wall_time(log='log.sphGeoFoam'):
@@ -120,11 +173,22 @@ def read_probe(path):
     return np.array(t), np.array(vals)
 
 
-def speed_error_plot(series, xlabel, ylabel, title, path='validation/speedError.png'):
-    """Error against wall time, one line per series: (label, marker, walls, errors, dx_mm)."""
+PLOT_DEFAULTS = {'savefig.dpi': 130}   # the project's plots: the dpi of a figure saved without one
+
+
+def pyplot():
+    """matplotlib.pyplot for a headless run (the Agg backend: no display needed) with the
+    project's PLOT_DEFAULTS."""
     import matplotlib
     matplotlib.use('Agg')
+    matplotlib.rcParams.update(PLOT_DEFAULTS)
     import matplotlib.pyplot as plt
+    return plt
+
+
+def speed_error_plot(series, xlabel, ylabel, title, path='validation/speedError.png'):
+    """Error against wall time, one line per series: (label, marker, walls, errors, dx_mm)."""
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5, 3.5))
     for label, marker, walls, errs, dxs in series:
         ax.plot(walls, errs, marker, label=label)
