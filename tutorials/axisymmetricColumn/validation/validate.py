@@ -8,13 +8,12 @@ Fits (Lube et al. 2004, the study's 2.4; tutorials/axisymmetricColumn/README.md)
 Usage: validate.py CASE... (each a case folder with system/column). Writes validation/result.txt, .png
 """
 import os
-import re
 import sys
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 
@@ -31,31 +30,25 @@ def regime(a):
 
 
 def analyse(case):
-    col = open(os.path.join(case, 'system/column')).read()
-    get = lambda k: float(re.search(r'\b%s\s+([0-9.eE+-]+)' % k, col).group(1))
-    a, ri, dx = get('a'), get('ri') * 1e-3, get('dx') * 1e-3
+    col = os.path.join(case, 'system/column')     # plain numbers (Allrun writes them)
+    a, ri, dx = sgfcase.entry(col, 'a'), sgfcase.entry(col, 'ri') * 1e-3, sgfcase.entry(col, 'dx') * 1e-3
     hi = round(a * ri / dx) * dx
     t = sgfcase.times(case)
     c = sgfcase.read_cloud(case, t[-1][1])
     x = c['positions']
     r = np.hypot(x[:, 0], x[:, 2])
-    crowd = np.array([len(n) - 1 for n in cKDTree(x).query_ball_point(x, 1.5 * dx)])
-    r_inf = r[crowd >= 2].max() + 0.5 * dx
+    r_inf = sgfcase.runout_front(x, dx, reach=r)
     h_inf = x[:, 1].max() + 0.5 * dx
     eps = c['epsilonP']
     flat_top = ((eps < 1e-2) & (x[:, 1] > hi - 2.5 * dx)).sum()   # undisturbed particles near the initial top
-    wall = float('nan')
-    try:
-        wall = float(re.findall(r'ClockTime = ([0-9.]+)', open(os.path.join(case, 'log.sphGeoFoam')).read())[-1])
-    except (OSError, IndexError):
-        pass
+    wall = sgfcase.wall_time(os.path.join(case, 'log.sphGeoFoam'))
     return dict(a=hi / ri, n=len(x), t=t[-1][0], run=(r_inf - ri) / ri, height=h_inf / ri, flat=flat_top, wall=wall, x=x, r=r)
 
 
 def sweep(path):
     """Speed against error over the spacings of Allrun -sweep: mean |error| of the run-out and of
     the final height over the ratios, against the total wall time."""
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+    rows = sgfcase.read_rows(path)
     table = []
     for dx in sorted({float(r[0]) for r in rows}, reverse=True):
         rr = [r for r in rows if float(r[0]) == dx]
@@ -75,9 +68,7 @@ def sweep(path):
 def main(cases):
     if len(cases) == 2 and cases[0] == '--sweep':
         return sweep(cases[1])
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     res = sorted((analyse(c) for c in cases), key=lambda d: d['a'])
     lines = ['# a nParticles runout_norm fit err_pct height_norm fit err_pct undisturbedTopParticles wall_s regime']
     ok = True

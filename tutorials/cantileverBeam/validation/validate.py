@@ -17,7 +17,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 L, H, E, RHO, NU = 1.0, 0.2, 1.92e8, 8000.0, 0.3
@@ -139,9 +140,7 @@ def one(method, dx):
     print('  wall time %.0f s' % wall)
     with open('validation/result.txt', 'w') as f:
         f.write('%s %g %.6f %.3f %.4f %.3f %.1f\n' % (method, dx, period, err, 100 * zeta, spacing, wall))
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     fig, ax = plt.subplots(figsize=(7, 3))
     ax.plot(t, 100 * x, 'k-', lw=1, label='SPH tip (%s, dx %g m)' % (method, dx))
     ax.plot(tm, 50 * heights, 'r--', lw=0.8, label='half peak-to-peak: damping %.2f %%' % (100 * zeta))
@@ -155,7 +154,7 @@ def one(method, dx):
 
 
 def summary(path):
-    rows = [l.split() for l in open(path) if l.strip()]
+    rows = sgfcase.read_rows(path)
     print('| method | dx [m] | period [s] | error | damping | study | closest pair | wall [s] |')
     print('|---|---|---|---|---|---|---|---|')
     series = []

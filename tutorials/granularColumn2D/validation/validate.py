@@ -16,7 +16,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 L0, H0 = 0.200, 0.100
@@ -34,11 +35,8 @@ def analyse(dx_mm):
     eps = c['epsilonP']
     dx = dx_mm * 1e-3
     # front of the continuous deposit: the furthest particle with at least two others within
-    # 1.5 dx (a few grains that run ahead on their own are not the deposit, as in the experiments)
-    from scipy.spatial import cKDTree
-    tree = cKDTree(x[:, :2])
-    crowd = np.array([len(n) - 1 for n in tree.query_ball_point(x[:, :2], 1.5 * dx)])
-    front = x[crowd >= 2, 0].max() + 0.5 * dx
+    # 1.5 dx, neighbours counted in the plane (sgfcase.runout_front)
+    front = sgfcase.runout_front(x[:, :2], dx)
     front_any = x[:, 0].max() + 0.5 * dx
     # the toe: the furthest particle whose top (y + dx/2) is at least TOE_FRACTION H0 above the floor
     toe = {f: x[x[:, 1] + 0.5 * dx >= f * H0, 0].max() + 0.5 * dx for f in (0.05, TOE_FRACTION)}
@@ -52,9 +50,7 @@ def analyse(dx_mm):
 
 
 def plot(c, res, dx_mm, png):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     x = c['positions']
     eps = c['epsilonP']
     fig, ax = plt.subplots(figsize=(9, 3.6))
@@ -78,10 +74,8 @@ def plot(c, res, dx_mm, png):
 
 
 def sweep_plot(path):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    rows = np.array([l.split() for l in open(path) if l.strip() and not l.startswith('#')], dtype=float)
+    plt = sgfcase.pyplot()
+    rows = sgfcase.read_dat(path)
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ref = REF['Eq. 2-23 (1.6a)']
     ax.plot(rows[:, 5], 100 * (rows[:, 2] - ref) / ref, 'o-', label='tip of the deposit')

@@ -16,29 +16,25 @@ agreement within 1 % on G/Gmax and within 2 % (or 0.1 point of damping) on xi, o
 Writes validation/sph_result.txt (or sph_sweep.txt) and validation/simpleShear.png."""
 import glob
 import os
-import re
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 TOL_G, TOL_XI, TOL_XI_ABS = 1.0, 2.0, 0.1e-2
 
 
-def value(text, key):
-    return float(re.search(r'^%s\s+([0-9.eE+-]+);' % key, text, re.M).group(1))
-
-
 def loop(case):
     """(gammaA, G/Gmax, xi, particles, wall time) of one run."""
-    s = open(os.path.join(case, 'system', 'shearing')).read()
-    H, T, cycles, ga = value(s, 'H'), value(s, 'period'), value(s, 'cycles'), value(s, 'gammaA')
-    clay = open(os.path.join(case, 'constant', 'clay')).read()
-    K, nu = value(clay, 'K'), value(clay, 'nu')
+    s = os.path.join(case, 'system', 'shearing')      # plain numbers (validation/shearing.py writes them)
+    H, T, cycles, ga = (sgfcase.entry(s, k) for k in ('H', 'period', 'cycles', 'gammaA'))
+    clay = os.path.join(case, 'constant', 'clay')
+    K, nu = sgfcase.entry(clay, 'K'), sgfcase.entry(clay, 'nu')
     G0 = 3 * K * (1 - 2 * nu) / (2 * (1 + nu))
-    d = np.loadtxt(os.path.join(case, 'postProcessing', 'top', '0', 'wallLoads.dat'))
+    d = sgfcase.read_dat(os.path.join(case, 'postProcessing', 'top', '0', 'wallLoads.dat'))
     t, g, tau = d[:, 0], d[:, 7] / H, d[:, 10]
     t0 = T / 4 + (cycles - 1) * T
     m = t >= t0 - 1e-9
@@ -64,7 +60,7 @@ def driver():
     path = 'postProcessing/soilElementTest/0/modulusDamping.dat'
     if not os.path.exists(path):
         sys.exit('no %s: run soilElementTest first (./Allrun does)' % path)
-    d = np.loadtxt(path, ndmin=2)
+    d = sgfcase.read_dat(path)
     return {round(np.log10(r[0]), 3): (r[2], r[3]) for r in d}
 
 
@@ -98,9 +94,7 @@ def one(run):
 
 
 def plot(rows, run):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     ga = np.array([r[0] for r in rows])
     a1.semilogx(ga, [r[2] for r in rows], 'k-', label='material point (soilElementTest)')

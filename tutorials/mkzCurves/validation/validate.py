@@ -10,18 +10,19 @@ Reads postProcessing/soilElementTest/0/modulusDamping.dat; writes validation/res
 validation/mkzCurves.png. Fails if a point is more than 2 % off.
 """
 import os
-import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
+import sgfcase  # noqa: E402
 
 A_MKZ, B_MKZ = 1.1, 0.65
 
 
 def settings():
-    txt = open('system/clay').read()
-    num = lambda k: float(re.search(r'\b%s\s+([0-9.eE+-]+)' % k, txt).group(1))
-    K, nu, c = num('K'), num('nu'), num('c')
+    K, nu, c = (sgfcase.entry('system/clay', k) for k in ('K', 'nu', 'c'))
     return 3 * K * (1 - 2 * nu) / (2 * (1 + nu)), c
 
 
@@ -35,15 +36,13 @@ def closed_form(ga, G0, c):
 
 
 def main():
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     G0, c = settings()
     path = 'postProcessing/soilElementTest/0/modulusDamping.dat'
     if not os.path.exists(path):
         print('no %s: run soilElementTest first' % path)
         return 1
-    d = np.loadtxt(path, ndmin=2)
+    d = sgfcase.read_dat(path)
     lines = ['# gammaA G/Gmax fit err_pct damping fit err_pct']
     ok = True
     print('G0 %.4g Pa, c %.4g Pa, gamma_r = c/G0 = %.4g' % (G0, c, c / G0))

@@ -8,13 +8,12 @@ References (tutorials/rectangularColumn/README.md; the study's 2.3): hi = 4 cm, 
 Writes validation/result.txt and validation/rectangularColumn.png.
 """
 import os
-import re
 import sys
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 DI, HI = 0.08, 0.04
@@ -24,8 +23,7 @@ STUDY = {'threeD': 0.139, 'twoD': 0.175}
 
 def spacing(case):
     """The particle spacing [m] that setParticles recorded with the particles."""
-    text = open(os.path.join(case, '0/uniform/lagrangian/soil/cloudProperties')).read()
-    return float(re.search(r'particleSpacing\s+([0-9.eE+-]+)', text).group(1))
+    return sgfcase.entry(os.path.join(case, '0/uniform/lagrangian/soil/cloudProperties'), 'particleSpacing')
 
 
 def front(case):
@@ -33,20 +31,16 @@ def front(case):
     c = sgfcase.read_cloud(case, t[-1][1])
     x = c['positions']
     dx = spacing(case)
-    crowd = np.array([len(n) - 1 for n in cKDTree(x).query_ball_point(x, 1.5 * dx)])
-    return t[-1][0], x, x[crowd >= 2, 0].max() + 0.5 * dx, dx
+    return t[-1][0], x, sgfcase.runout_front(x, dx), dx
 
 
 def wall(case):
-    try:
-        return float(re.findall(r'ClockTime = ([0-9.]+)', open(os.path.join(case, 'log.sphGeoFoam')).read())[-1])
-    except (OSError, IndexError):
-        return float('nan')
+    return sgfcase.wall_time(os.path.join(case, 'log.sphGeoFoam'))
 
 
 def sweep_plot(path):
     """Error against wall time of each resolution (Allrun -sweep)."""
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+    rows = sgfcase.read_rows(path)
     series = []
     for case, mk in [('threeD', 'o-'), ('twoD', 's-')]:
         r = np.array([[float(v) for v in row[1:]] for row in rows if row[0] == case])
@@ -61,9 +55,7 @@ def main():
     if len(sys.argv) == 3 and sys.argv[1] == '--sweep':
         sweep_plot(sys.argv[2])
         return 0
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = sgfcase.pyplot()
     ok = True
     fig, axs = plt.subplots(2, 1, figsize=(8, 5))
     lines = ['# case dx_mm nParticles runout_m errEq223_pct errLagree_pct wall_s']

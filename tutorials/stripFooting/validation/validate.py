@@ -14,7 +14,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 C = 69e3
@@ -44,15 +45,13 @@ def one(name):
 
 
 def summary(path, label):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    rows = [l.split() for l in open(path) if l.strip()]
+    plt = sgfcase.pyplot()
+    rows = sgfcase.read_rows(path)
     print('| run | peak q (at settlement) | q at %.0f cm | vs (2+pi)c | wall time |' % (100 * S_LIMIT))
     print('|---|---|---|---|---|')
     fig, ax = plt.subplots(figsize=(6, 4))
     for name, q, err, wall in rows:
-        c = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
+        c = sgfcase.read_dat(os.path.join('runs', name, 'validation', 'curve.txt'))
         k = int(np.argmax(c[:, 1]))
         print('| %s | %.1f kPa (%.2f cm) | %.1f kPa | %+.1f %% | %.0f s |'
               % (name, c[k, 1] / 1e3, 100 * c[k, 0], float(q) / 1e3, float(err), float(wall)))

@@ -21,7 +21,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR', '../..'), 'etc', 'python'))
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
 D_BLADE, H_BLADE, Z_BLADE = 0.025, 0.05, 0.03
@@ -30,9 +31,8 @@ STUDY_RATE = {0.1: 3.8e3, 1.0: 5.2e3}   # the ends of Fig. 3-8's range [Pa]
 
 
 def ramp_time(path='constant/loading'):
-    import re
-    m = re.search(r'^rampTime\s+([-+0-9.eE]+)\s*;', open(path).read(), re.M) if os.path.exists(path) else None
-    return float(m.group(1)) if m else 0.0
+    """rampTime [s] of constant/loading (0 without it: an impulsive start)."""
+    return sgfcase.entry(path, 'rampTime', default=0.0)
 
 
 def blade_as_drawn():
@@ -146,10 +146,8 @@ def short_name(run):
 
 
 def summary(path, label):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    rows = [l.split() for l in open(path) if l.strip()]
+    plt = sgfcase.pyplot()
+    rows = sgfcase.read_rows(path)
     # the drawings of the blade compare torques: one scale for all, Eq. 3-62 with the real blade
     real = label in ('blades', 'edges')
     print('| run | rate | peak Su | at | Su at the end | real 2.5 cm blade in Eq. 3-62: peak / end'
@@ -163,7 +161,7 @@ def summary(path, label):
         print('| %s | %s rad/s | %.2f kPa | %.2f cm | %.2f kPa | %.2f / %.2f kPa | %.2f cm | %.0f s |'
               % (name, om, float(pk) / 1e3, 100 * float(pkd), float(end) / 1e3, float(pk) / f / 1e3,
                  float(end) / f / 1e3, 100 * float(rout), float(wall)))
-        cv = np.loadtxt(os.path.join('runs', name, 'validation', 'curve.txt'))
+        cv = sgfcase.read_dat(os.path.join('runs', name, 'validation', 'curve.txt'))
         ax.plot(100 * cv[:, 0], cv[:, 2 if real else 1] / 1e3, label=short_name(name) if real else name)
     ax.axhline(SU_PEAK_04 / 1e3, color='k', ls='--', lw=0.8, label='Wartman peak at 0.4 rad/s')
     ax.set_xlabel('peripheral displacement [cm]')
