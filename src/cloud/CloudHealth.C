@@ -35,7 +35,7 @@ void SphCloud::measureStartScales() {
     // the height a particle can fall: the span of soil and walls along gravity
     const double g = mag(gravity_);
     const Vec3 down = g > 0 ? (1.0 / g) * gravity_ : Vec3{};
-    double lo = 1e300, hi = -1e300, v2 = 0, kinetic = 0, work = 0;
+    double lo = 1e300, hi = -1e300, v2 = 0, kinetic = 0;
     soilMass_ = 0;
     for (std::size_t i = 0; i < f_.nSoil + f_.nWall; ++i) {
         lo = std::min(lo, dot(f_.x[i], down));
@@ -43,7 +43,6 @@ void SphCloud::measureStartScales() {
         if (i >= f_.nSoil) continue;
         v2 = std::max(v2, mag2(f_.v[i]));
         kinetic += 0.5 * f_.m[i] * mag2(f_.v[i]);
-        work += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
         soilMass_ += f_.m[i];
     }
     const double fall = (hi > lo ? hi - lo : 0.0) + geom_.spacing;
@@ -52,7 +51,8 @@ void SphCloud::measureStartScales() {
     for (std::size_t i = 0; i < f_.nSoil; ++i)
         mc2 += f_.m[i] * soundSpeed_[f_.material[i]] * soundSpeed_[f_.material[i]];
     energyFloor_ = 1e-12 * mc2; // the kinetic energy of waves of strain 1e-6: round-off of a soil at rest
-    energyScale_ = kinetic + elasticEnergy() - work - surfaceLoads_.work(f_);
+    loadWork_ = loadWork();
+    energyScale_ = kinetic + elasticEnergy() - loadWork_;
 }
 
 double SphCloud::fastestWall() {
@@ -66,14 +66,22 @@ double SphCloud::speedBound() {
     return bound > 0 ? bound : 1e300; // at rest and weightless, with walls at rest: no bound
 }
 
-double SphCloud::kineticEnergyBound(double gravityWork, bool update) {
+double SphCloud::loadWork() const {
+    double w = 0;
+    const long n = static_cast<long>(f_.nSoil);
+#pragma omp parallel for reduction(+ : w) schedule(static)
+    for (long i = 0; i < n; ++i) w += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
+    return w + surfaceLoads_.work(f_);
+}
+
+double SphCloud::kineticEnergyBound(bool update) {
     measureStartScales();
-    if (update) { // (the walls and the surface loads, only when the cheap bound is passed)
+    if (update) {
         fastestWall();
-        surfaceWork_ = surfaceLoads_.work(f_);
+        loadWork_ = loadWork();
     }
     const double uw = wallSpeedMax_;
-    return 2 * std::max(energyScale_ + gravityWork + surfaceWork_, 0.0) + 50 * soilMass_ * uw * uw + energyFloor_;
+    return 2 * std::max(energyScale_ + loadWork_, 0.0) + 50 * soilMass_ * uw * uw + energyFloor_;
 }
 
 std::string SphCloud::describeWorstParticle() const {

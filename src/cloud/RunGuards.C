@@ -33,20 +33,17 @@ double RunGuards::stableDeltaT(std::string& limiter) {
                      "; reduce maxCo or deltaT, or set maxSpeed in system/controlDict if the speed is real)",
                  cloud_.describeWorstParticle());
     }
-    if (time_.maxKineticEnergy() > 0 ? health.kinetic > time_.maxKineticEnergy()
-                                     : health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, false) &&
-                health.kinetic > cloud_.kineticEnergyBound(health.gravityWork, true)) {
-        const bool set = time_.maxKineticEnergy() > 0;
+    // the bound of the last measurement first; only past it are the work and the walls measured anew
+    const bool set = time_.maxKineticEnergy() > 0;
+    if (set ? health.kinetic > time_.maxKineticEnergy()
+            : health.kinetic > cloud_.kineticEnergyBound(false) && health.kinetic > cloud_.kineticEnergyBound(true))
         stop("the run has diverged: the kinetic energy " + num(health.kinetic) + " J exceeds " +
                  (set ? "maxKineticEnergy " + num(time_.maxKineticEnergy()) + " J (controlDict)"
-                      : num(cloud_.kineticEnergyBound(health.gravityWork, false)) +
-                          " J, twice what the energy balance allows (K0 + E0 + the work of gravity, " +
-                          num(health.gravityWork) +
-                          " J, and of the walls; set maxKineticEnergy in "
-                          "system/controlDict if this is real)") +
+                      : num(cloud_.kineticEnergyBound(false)) +
+                          " J, twice what the energy balance allows (K0 + E0 + the work of gravity, the surface "
+                          "loads and the walls; set maxKineticEnergy in system/controlDict if this is real)") +
                  "; reduce maxCo or deltaT",
              cloud_.describeWorstParticle());
-    }
     const bool first = firstStable_ == 0;
     if (first) firstStable_ = stable;
     if (stable < time_.minDeltaT())

@@ -819,7 +819,6 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
         checks_.aMax = std::max(checks_.aMax, c.aMax);
         checks_.vMax = std::max(checks_.vMax, c.vMax);
         checks_.kinetic += c.kinetic;
-        checks_.gravityWork += c.gravityWork;
         checks_.finite = checks_.finite && c.finite;
         checks_.moved = checks_.moved || c.moved;
     }
@@ -900,7 +899,7 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     const double lim2 = nl_.rebuildDistance2();
     const long nb = std::min(e, static_cast<long>(xBuild.size()));
     bool moved = nb < e;
-    double cMax = 0, a2Max = 0, mv2 = 0, work = 0;
+    double cMax = 0, a2Max = 0, mv2 = 0;
     std::vector<double> v2Max(soundSpeed_.size(), -1.0);
     long hits = 0;
     bool bad = false; // a NaN fails every comparison: !(x < inf) catches it with inf itself
@@ -914,7 +913,6 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
         if (v2 > m) m = v2;
         a2Max = std::max(a2Max, a2);
         mv2 += f_.m[i] * v2;
-        work += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
         bad |= !(v2 + a2 < kInfinity) | !(f_.rho[i] > 0);
     }
     double v2All = 0;
@@ -927,38 +925,35 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     s.moved = moved;
     s.vMax = std::sqrt(v2All);
     s.kinetic = 0.5 * mv2;
-    s.gravityWork = work;
     s.finite = !bad;
     return hits;
 }
 
 double SphCloud::stableDeltaT(double courant, std::string& limiter, Health* health) const {
     double cMax = checks_.cMax, aMax = checks_.aMax; // gathered by the last kickStressDrift
-    double vMax = checks_.vMax, kinetic = checks_.kinetic, work = checks_.gravityWork;
+    double vMax = checks_.vMax, kinetic = checks_.kinetic;
     bool finite = checks_.finite;
     if (!checks_.boundsValid) {
         cMax = 0;
         aMax = 0;
-        work = 0;
         double v2Max = 0, mv2 = 0;
         bool bad = false;
         const long n = static_cast<long>(f_.nSoil);
         const bool corrected = kernelCorrection_ == 2 && Binv_.size() >= f_.nSoil;
-#pragma omp parallel for reduction(max : cMax, aMax, v2Max) reduction(+ : mv2, work) reduction(|| : bad) schedule(static)
+#pragma omp parallel for reduction(max : cMax, aMax, v2Max) reduction(+ : mv2) reduction(|| : bad) schedule(static)
         for (long i = 0; i < n; ++i) {
             const double v2 = mag2(f_.v[i]), a2 = mag2(f_.dvdt[i]);
             cMax = std::max(cMax, signalSpeed(i, corrected));
             aMax = std::max(aMax, std::sqrt(a2));
             v2Max = std::max(v2Max, v2);
             mv2 += f_.m[i] * v2;
-            work += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
             bad = bad || !(v2 + a2 < kInfinity) || !(f_.rho[i] > 0);
         }
         vMax = std::sqrt(v2Max);
         kinetic = 0.5 * mv2;
         finite = !bad;
     }
-    if (health) *health = Health{vMax, kinetic, work, finite};
+    if (health) *health = Health{vMax, kinetic, finite};
     const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;
     const double dtF = aMax > 0 ? forceCourant_ * std::sqrt(h_ / aMax) : 1e30;
     limiter = dtC <= dtF ? "Courant" : "force";

@@ -78,7 +78,6 @@ public:
     struct Health {
         double vMax = 0; ///< largest speed [m/s]
         double kinetic = 0; ///< kinetic energy sum m |U|^2 / 2 [J] (per metre of depth in 2-D)
-        double gravityWork = 0; ///< work of gravity since the particles were made, sum m g.(x - x0) [J]
         bool finite = true; ///< every U and dU/dt finite and every rho positive
     };
     /// Largest stable step: min(courant h/(c+|v|), forceCourant sqrt(h/|a|)); with `kernelGradientCorrection
@@ -92,12 +91,14 @@ public:
     double speedBound();
     /// The default kinetic energy bound of a diverged run [J]: 2 (K0 + E0 + W - W0) + 50 M Uw^2
     /// + 1e-12 sum m c^2, with K0, E0 and W0 the start's kinetic energy, elastic energy and work
-    /// of gravity and surface loads, W that work now (gravity: Health::gravityWork; the
-    /// surface loads' is brought up to date with the fastest wall when `update`) and M the soil's
-    /// mass: twice what the energy balance allows the soil (K <= K0 + E0 + W - W0, less what it
-    /// dissipates), plus a hundred times the kinetic energy of the soil moving with the fastest
-    /// wall (walls do work too), plus the energy of round-off (waves of strain 1e-6).
-    double kineticEnergyBound(double gravityWork, bool update);
+    /// of gravity and surface loads (sum m g.(x - x0) + sum F.(x - x0)), W that work as last
+    /// measured and M the soil's mass: twice what the energy balance allows the soil
+    /// (K <= K0 + E0 + W - W0, less what it dissipates), plus a hundred times the kinetic energy
+    /// of the soil moving with the fastest wall (walls do work too), plus the energy of
+    /// round-off (waves of strain 1e-6). `update` measures W and the fastest wall anew (a pass
+    /// over the particles): the guard asks for it only when the kinetic energy passes the bound
+    /// of the last measurement, so W, which only the check needs, costs no step a pass.
+    double kineticEnergyBound(bool update);
     /// The particle that trips a guard, as a sentence: the first with a non-finite or
     /// non-positive field, else the fastest ("particle 12 (origId 40) at (x y z): |U| = ...").
     std::string describeWorstParticle() const;
@@ -263,7 +264,7 @@ private:
     /// Any other change of the state drops them (evolve, the rates, kick, drift, fields()).
     struct StepChecks {
         bool boundsValid = false; ///< cMax, aMax, vMax, finite are those of the state now
-        double cMax = 0, aMax = 0, vMax = 0, kinetic = 0, gravityWork = 0;
+        double cMax = 0, aMax = 0, vMax = 0, kinetic = 0;
         bool finite = true;
         bool movedKnown = false; ///< moved answers needsRebuild for the positions now
         bool moved = false;
@@ -293,8 +294,9 @@ private:
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
     double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)
-    double soilMass_ = 0, energyFloor_ = 0, surfaceWork_ = 0;
+    double soilMass_ = 0, energyFloor_ = 0, loadWork_ = 0; ///< loadWork_: W of kineticEnergyBound, last measured
     void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
+    double loadWork() const; ///< W: the work of gravity and the surface loads since the particles were made
     double fastestWall(); ///< wallSpeedMax_, brought up to date
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
     bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
