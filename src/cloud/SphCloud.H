@@ -1,11 +1,22 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    The particle cloud: soil particles, wall particles and symmetry images, the
+    The particle cloud: soil particles, wall particles and images, the
     run-time selected submodels (kernel, integrator, artificial viscosity,
-    per-material constitutive models, boundary models), and the operations the
-    integrator drives. Built from constant/cloudProperties and the clouds of a
-    time folder (lagrangian/<name>, lagrangian/walls).
+    tensile-instability remedy, per-material constitutive models, boundary
+    models), and the operations the integrator drives. Built from
+    constant/cloudProperties and the clouds of a time folder
+    (lagrangian/<name>, lagrangian/walls). Its parts, a file or a class each:
+        SphCloud.C           set-up, neighbours, the rate evaluation
+        SphCloudStep.C       kick, drift, the stress updates the integrator drives
+        SphCloudIO.C         the soil and wall data read and written
+        CloudHealth.C        what the run's guards ask (RunGuards.H)
+        walls/Walls          wall models and particles: motion, removal, loads, guard
+        images/Images        symmetry and periodic images
+        balance/ThreadBalance  the split of the particles among the threads
+        StressSnapshot       stress and model state kept and put back
+    The sums over neighbours are in src/sph (MomentumSums.H, CorrectionMatrix.H),
+    run by the driver of src/particles/PairLoop.H.
 
 Usage (constant/cloudProperties)
     kernel               { type cubicSpline; }
@@ -22,28 +33,28 @@ Usage (constant/cloudProperties)
                                    // full: also the stress divergence (CorrectionMatrix.H);
                                    // its stable step is shorter (stableDeltaT)
 \*---------------------------------------------------------------------------*/
-#include "cloud/CorrectionMatrix.H"
-#include "cloud/Interactions.H"
+#include "cloud/StressSnapshot.H"
 #include "cloud/SurfaceLoads.H"
+#include "cloud/balance/ThreadBalance.H"
+#include "cloud/images/Images.H"
+#include "cloud/walls/Walls.H"
 #include "core/dictionary/Dictionary.H"
 #include "io/CloudData.H"
 #include "particles/NeighbourList.H"
 #include "particles/ParticleFields.H"
+#include "sph/PackedState.H"
 #include "submodels/artificialViscosity/ArtificialViscosity.H"
-#include "submodels/boundaryModels/BoundaryModel.H"
 #include "submodels/constitutiveModels/ConstitutiveModel.H"
-#include "submodels/boundaryModels/ghostParticles/PenetrationGuard.H"
 #include "submodels/integrators/Integrator.H"
 #include "submodels/kernels/Kernel.H"
 #include "submodels/tensileInstability/TensileInstability.H"
 
 #include <memory>
+#include <omp.h>
 #include <string>
 #include <vector>
 
 namespace sgf {
-
-class Periodic;
 
 /// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
 struct CloudGeometry {
@@ -68,12 +79,10 @@ public:
              const CloudData* walls);
 
     // ---- time stepping ----
-    /// Remove walls whose time has come; returns the names removed.
-    std::vector<std::string> removeWalls(double time);
-    /// Set the walls' velocities of the coming step from their histories (t: the step's middle).
-    void setWallTime(double t);
-    /// One step of the selected integrator.
-    void evolve(double dt);
+    /// One step from time t over dt: the walls whose time has come are removed (their names are
+    /// returned), the walls take the velocities of the step's middle, the tensile-instability
+    /// remedy's pass runs, then the selected integrator.
+    std::vector<std::string> evolve(double t, double dt);
     /// What the stable-step evaluation saw of the soil on its way (the run's guards, sphGeoFoam).
     struct Health {
         double vMax = 0; ///< largest speed [m/s]
@@ -154,16 +163,8 @@ public:
     long nWallCorrections() const { return wallCorrections_; }
     /// Particles in tension at the last evaluation (artificial stress only).
     long nTensile() const { return nTensile_; }
-    /// Load that the soil puts on a wall (docs/theory.md Eq. 9.1, the study's Eq. 3-62...3-64): the reaction
-    /// of the pair forces, f_j = -sum_i m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2) . grad_i W_ij
-    /// (a ghost's stress is its soil partner's, as in the pair loop; a repulsive wall takes
-    /// minus its push; with `kernelGradientCorrection full` the corrected pair force), summed over
-    /// the wall's particles; torque about `origin`.
-    struct WallLoad {
-        Vec3 force, torque;
-        long nParticles = 0;
-        Vec3 centroid;
-    };
+    /// Load that the soil puts on a wall (Walls::load: docs/theory.md Eq. 9.1).
+    using WallLoad = Walls::Load;
     WallLoad wallLoad(int wallId, const Vec3& origin) const;
     /// Wall id of a wall name, or -1.
     int wallIndex(const std::string& wallName) const;
@@ -173,12 +174,7 @@ public:
     /// The surface loads, a line each (for the banner).
     std::vector<std::string> surfaceLoadNotes() const { return surfaceLoads_.describe(); }
     /// The walls' warnings about risky settings (BoundaryModel::notes), for the banner.
-    std::vector<std::string> wallNotes() const {
-        std::vector<std::string> all;
-        for (const auto& w : walls_)
-            for (auto& line : w->notes()) all.push_back(std::move(line));
-        return all;
-    }
+    std::vector<std::string> wallNotes() const { return walls_.notes(); }
     /// One-line description of the compiled loop variant (for the banner).
     std::string loopVariant() const;
 
@@ -187,77 +183,27 @@ private:
         std::string name;
         std::unique_ptr<ConstitutiveModel> model;
         std::vector<int> members;
-        std::vector<std::vector<int>> threadMembers; ///< members split by stressRanges_
+        std::vector<std::vector<int>> threadMembers; ///< members split by the constitutive ranges
     };
-    /// Run body(begin, end) on each thread's soil range (ranges_), in one parallel region.
+    const std::vector<long>& ranges() const { return balance_.ranges(); }
+    /// Run body(thread, begin, end) on each thread's soil range, in one parallel region.
     template <class Body> void forSoilRanges(Body&& body);
-    void setRanges(std::vector<long> r);
-    void setStressRanges(std::vector<long> r);
-    void rebalanceStress();
-    void predictStress(double dt);
-    void unpredictStress();
+    void readSoil(const CloudData& soil);
+    void restoreModelState(const CloudData& soil); ///< the models' state written with the time folder
     void setupMaterials(const Dictionary& props);
     void setupBoundaries(const Dictionary& props, const CloudData* walls);
     void rebuildMembers();
-    void rebuildImages();
-    void refreshImages();
+    void assignStressMembers(); ///< threadMembers from the constitutive ranges
+    void followBalance(); ///< after an evaluation: the thread balance, the members it moved
     template <int D> void packState(std::vector<PackedParticle<D>>& pack, double dt);
-    void dispatchInteractions();
+    void pairStressTensors(double dt);
+    void correctionPass();
+    void momentumSums();
     void ensureNeighbours(); ///< rebuild the lists when a particle moved too far; refresh the images
-
-    std::string name_;
-    CloudGeometry geom_;
-    ParticleFields f_;
-    std::unique_ptr<Kernel> kernel_;
-    std::unique_ptr<Integrator> integrator_;
-    std::unique_ptr<ArtificialViscosity> viscosity_;
-    std::unique_ptr<TensileInstability> tensile_;
-    KernelTable artificialStressF_; ///< (W(r)/W(dx))^n against r^2
-    std::vector<SymmTensor> R_; ///< artificial stress per particle
-    std::vector<SymmTensor> sigmaRotated_; ///< stress the split rotation term uses (Eq. 3-58, 3-59d)
-    std::vector<Vec3> spinKept_;
-    long nTensile_ = 0; ///< particles with a tensile principal stress (last evaluation)
-    SurfaceLoads surfaceLoads_;
-    std::vector<Material> materials_;
-    std::vector<double> soundSpeed_; ///< per material
-    std::vector<std::unique_ptr<BoundaryModel>> walls_; ///< per wall id
-    std::vector<std::unique_ptr<BoundaryModel>> imageBoundaries_; ///< symmetry planes, periodic pairs
-    std::vector<ImageTransform> imageTransforms_; ///< theirs, in order (f_.imagePlane indexes it)
-    std::vector<const Periodic*> periodic_;
-    void wrapPeriodic();
-    std::vector<WallPairParams> wallParams_;
-    std::vector<char> wallRemoved_;
-    std::vector<Vec3> wallNormal_; ///< per wall particle
-    std::vector<double> wallDistance_;
-    std::vector<int> imageCount_;
-    NeighbourList nl_;
-    PenetrationGuard guard_;
-    long wallCorrections_ = 0;
-    void rebuildGuard();
-    std::vector<long> ranges_; ///< centres per thread for the interaction loop
-    std::vector<double> costPrefix_; ///< modelled pair work per centre (prefix sums)
-    std::vector<double> threadScale_; ///< measured cost per modelled unit, per thread
-    std::vector<double> busyAtBalance_; ///< thread busy times at the last balance
-    std::vector<double> workAtBalance_; ///< thread work (modelled units) at the last balance
-    /// soil indices per thread for the constitutive update: contiguous like ranges_, but balanced
-    /// by the update's own measured times (its cost lies in the yielding particles, not in the pairs)
-    std::vector<long> stressRanges_;
-    std::vector<double> stressBusyAtBalance_;
-    int evaluationsSinceBalance_ = 0;
-    void rebalance(bool measure);
-    std::vector<PackedParticle<2>> pack2_;
-    std::vector<PackedParticle<3>> pack3_;
-    /// sigma and model state of the soil, saved and put back by thread range
-    struct StressSnapshot {
-        std::vector<SymmTensor> sigma;
-        std::map<std::string, std::vector<double>> scalar;
-        std::map<std::string, std::vector<SymmTensor>> tensor;
-    };
-    void snapshotStress(StressSnapshot& snap);
-    void sizeSnapshot(StressSnapshot& snap, std::size_t nSigma = 0) const; ///< nSigma 0: the soil's
-    void copyToSnapshot(StressSnapshot& snap, long b, long e) const;
+    WallContacts wallContacts() const { return walls_.contacts(f_, 0.5 * geom_.spacing); }
+    void predictStress(double dt);
+    void unpredictStress();
     void moveWalls(double dt);
-    long driftRange(double dt, long b, long e, bool guard);
     /// What kickStressDrift gathers for the next step on its way through the particles, so that
     /// neither the stable step nor the rebuild check needs a pass (and a parallel region) of
     /// its own: the maxima of stableDeltaT and whether a particle moved past half the skin.
@@ -269,9 +215,6 @@ private:
         bool movedKnown = false; ///< moved answers needsRebuild for the positions now
         bool moved = false;
     };
-    StepChecks checks_;
-    bool wallMovedFar_ = false; ///< moveWalls: a moved wall particle is past half the skin
-    bool wallsPacked_ = false; ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     void kickRange(double dt, long b, long e);
@@ -282,12 +225,40 @@ private:
     }
     int driftOne(long i, double dt, bool guard) {
         f_.x[i] += dt * f_.v[i];
-        return guard && guard_.apply(f_.x[i], f_.v[i]) ? 1 : 0;
+        return guard && walls_.guard().apply(f_.x[i], f_.v[i]) ? 1 : 0;
     }
+    long driftRange(double dt, long b, long e, bool guard);
     void updateThreadStress(int t, double dt);
     void sizeStressTimers();
-    void restoreStress(const StressSnapshot& snap);
     void updateStressNoTimer(double dt);
+    void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
+    double loadWork() const; ///< W: the work of gravity and the surface loads since the particles were made
+    double fastestWall(); ///< wallSpeedMax_, brought up to date
+
+    std::string name_;
+    CloudGeometry geom_;
+    ParticleFields f_;
+    std::unique_ptr<Kernel> kernel_;
+    std::unique_ptr<Integrator> integrator_;
+    std::unique_ptr<ArtificialViscosity> viscosity_;
+    std::unique_ptr<TensileInstability> tensile_;
+    std::vector<SymmTensor> R_; ///< pair-stress tensor per particle (tensileInstability)
+    std::vector<double> meanWeight_; ///< mean pair-stress weight per particle (removesMeanWeight)
+    long nTensile_ = 0; ///< particles with a pair-stress tensor (last evaluation)
+    std::vector<SymmTensor> sigmaRotated_; ///< stress the split rotation term uses (Eq. 3-58, 3-59d)
+    std::vector<Vec3> spinKept_;
+    SurfaceLoads surfaceLoads_;
+    std::vector<Material> materials_;
+    std::vector<double> soundSpeed_; ///< per material
+    Walls walls_;
+    Images images_;
+    NeighbourList nl_;
+    long wallCorrections_ = 0;
+    ThreadBalance balance_;
+    std::vector<PackedParticle<2>> pack2_;
+    std::vector<PackedParticle<3>> pack3_;
+    StepChecks checks_;
+    bool wallsPacked_ = false; ///< the walls' packed records hold their x, v, m (walls at rest: packed once)
     StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
     StressSnapshot saved0_; ///< saveState() of two-stage integrators
     Vec3 gravity_;
@@ -295,22 +266,25 @@ private:
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
     double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)
     double soilMass_ = 0, energyFloor_ = 0, loadWork_ = 0; ///< loadWork_: W of kineticEnergyBound, last measured
-    void measureStartScales(); ///< speedScale2_, energyScale_, soilMass_ (once)
-    double loadWork() const; ///< W: the work of gravity and the surface loads since the particles were made
-    double fastestWall(); ///< wallSpeedMax_, brought up to date
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
-    bool hasGhost_ = false, hasRepulsive_ = false, ratesValid_ = false;
+    bool ratesValid_ = false;
     int kernelCorrection_ = 0; ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_; ///< B^-1 per particle (kernelCorrection_ 2)
-    std::vector<char> repulsiveWall_; ///< per wall id
-    std::vector<char> wallAtRest_; ///< per wall id: at rest, its particles already set so (drift skips them)
-    std::vector<double> asMean_; ///< mean f^n per particle (artificialStress removeMeanField)
-    bool asMeanField_ = false;
-    void correctionPass();
     PhaseTimes times_;
     // saved state for two-stage integrators
     std::vector<Vec3> v0_;
     std::vector<double> rho0_;
 };
+
+} // namespace sgf
+
+namespace sgf {
+
+template <class Body> void SphCloud::forSoilRanges(Body&& body) {
+    const std::vector<long>& r = ranges();
+    const int T = static_cast<int>(r.size()) - 1;
+#pragma omp parallel num_threads(T)
+    for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads()) body(t, r[t], r[t + 1]);
+}
 
 } // namespace sgf

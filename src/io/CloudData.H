@@ -5,6 +5,7 @@ Description
     fields of four kinds, in a fixed order. Writers (OpenFOAM lagrangian
     ascii/binary, HDF5+XDMF) and readers (restart, probeHistories) speak it.
 \*---------------------------------------------------------------------------*/
+#include "core/error/Error.H"
 #include "core/primitives/Vec3.H"
 
 #include <string>
@@ -35,5 +36,14 @@ private:
         return nullptr;
     }
 };
+
+/// The field `p` of `what` with n values, or an InputError saying it is missing or of the wrong length.
+template <class T> const std::vector<T>& requireField(const std::vector<T>* p, std::size_t n, const std::string& what) {
+    if (!p) throw InputError("cloud field '" + what + "' is missing");
+    if (p->size() != n)
+        throw InputError("cloud field '" + what + "' has " + std::to_string(p->size()) + " values, expected " +
+                         std::to_string(n));
+    return *p;
+}
 
 } // namespace sgf

@@ -158,9 +158,6 @@ int run(int argc, char** argv) {
     if (!runTime.running())
         std::cout << "Nothing to run: the start time " << runTime.startTimeName() << " is the end time\n";
     while (runTime.running()) {
-        const auto removed = cloud.removeWalls(runTime.value());
-        for (const auto& w : removed)
-            std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;
         // controlDict edits (runTimeModifiable) act on this step: a new endTime clips it and
         // stopAt writeNow makes it a write time
         try {
@@ -171,13 +168,12 @@ int run(int argc, char** argv) {
             std::cout << "Warning: controlDict changed but cannot be read, keeping the old settings:\n  " << e.what()
                       << std::endl;
         }
-        if (!removed.empty()) stable = guards.stableDeltaT(limiter);
         const double dt = runTime.chooseDeltaT(stable);
         if (!runTime.adjustTimeStep() && dt > stable * 1.0001 && steps == 0)
             std::cout << "Warning: deltaT " << dt << " exceeds the stable step " << stable << " (" << limiter
                       << " limit); consider adjustTimeStep yes\n";
-        cloud.setWallTime(runTime.value() + 0.5 * dt); // prescribed wall motion at the step's middle
-        cloud.evolve(dt);
+        for (const auto& w : cloud.evolve(runTime.value(), dt))
+            std::cout << "Time = " << runTime.timeName() << ": wall '" << w << "' removed" << std::endl;
         runTime.increment();
         ++steps;
         // the new state is checked before anything writes it: a diverged state never

@@ -1,6 +1,6 @@
 // PenetrationGuard: a soil particle inside a plane wall's layer is reflected to the soil side
 // and loses its velocity into the wall; particles outside, or beside the wall, are untouched.
-#include "submodels/boundaryModels/ghostParticles/PenetrationGuard.H"
+#include "cloud/walls/PenetrationGuard.H"
 
 #include <gtest/gtest.h>
 

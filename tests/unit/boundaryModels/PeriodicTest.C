@@ -57,7 +57,7 @@ TEST(Periodic, StandingShearWaveHasTheContinuumPeriod) {
     const double dt = cloud.stableDeltaT(0.3, lim);
     double t = 0, aPrev = mode(), tCross = -1, aMin = 1;
     while (t < 0.6 * T) {
-        cloud.evolve(dt);
+        cloud.evolve(t, dt);
         t += dt;
         const double a = mode();
         aMin = std::min(aMin, a);
@@ -91,7 +91,7 @@ TEST(Periodic, TranslatingCloudWrapsWithContinuousDisplacement) {
     const double dt = 0.5 * cloud.stableDeltaT(0.3, lim);
     double t = 0;
     while (t < 0.25) {
-        cloud.evolve(dt);
+        cloud.evolve(t, dt);
         t += dt;
     } // two and a half periods
     const auto& f = cloud.fields();

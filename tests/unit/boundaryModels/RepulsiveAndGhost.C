@@ -46,7 +46,7 @@ TEST(RepulsiveBoundary, StopsAParticleThrownAtTheWall) {
     SphCloud cloud("soil", props, g, soil, &walls);
     double yMin = 1;
     for (int s = 0; s < 4000; ++s) {
-        cloud.evolve(2e-6);
+        cloud.evolve(s * 2e-6, 2e-6);
         yMin = std::min(yMin, cloud.fields().x[0].y);
     }
     EXPECT_GT(yMin, -0.5 * dx + 1e-4) << "penetrated the wall line";

@@ -12,14 +12,14 @@ TEST(WallMotion, VelocityTableInterpolatesAndHolds) {
     const auto d = Dictionary::fromString(
         "type ghostParticles; velocity table ((0 (0 0 0)) (0.1 (0 -0.02 0)) (1 (0.01 -0.02 0)));");
     const GhostParticles g(d, "footing", 0.01);
-    EXPECT_TRUE(g.timeDependent());
-    EXPECT_DOUBLE_EQ(g.velocityAt(-1).y, 0.0);
-    EXPECT_DOUBLE_EQ(g.velocityAt(0.05).y, -0.01);
-    EXPECT_DOUBLE_EQ(g.velocityAt(0.55).x, 0.005);
-    EXPECT_DOUBLE_EQ(g.velocityAt(5).y, -0.02);
+    EXPECT_TRUE(g.motion().timeDependent());
+    EXPECT_DOUBLE_EQ(g.motion().velocityAt(-1).y, 0.0);
+    EXPECT_DOUBLE_EQ(g.motion().velocityAt(0.05).y, -0.01);
+    EXPECT_DOUBLE_EQ(g.motion().velocityAt(0.55).x, 0.005);
+    EXPECT_DOUBLE_EQ(g.motion().velocityAt(5).y, -0.02);
     const GhostParticles fixed(Dictionary::fromString("type ghostParticles; velocity (1 2 3);"), "w", 0.01);
-    EXPECT_FALSE(fixed.timeDependent());
-    EXPECT_DOUBLE_EQ(fixed.velocityAt(7).z, 3.0);
+    EXPECT_FALSE(fixed.motion().timeDependent());
+    EXPECT_DOUBLE_EQ(fixed.motion().velocityAt(7).z, 3.0);
 }
 
 TEST(WallMotion, BadTablesNameTheKeyword) {
@@ -63,8 +63,7 @@ TEST(WallMotion, WallTravelsTheIntegralOfItsHistory) {
     SphCloud cloud("soil", props, g, soil, &walls);
     const double dt = 1e-3;
     for (int s = 0; s < 200; ++s) { // to t = 0.2: ramp (0.01 m) then 0.1 s at 0.2 m/s (0.02 m)
-        cloud.setWallTime((s + 0.5) * dt);
-        cloud.evolve(dt);
+        cloud.evolve(s * dt, dt);
     }
     const auto& f = cloud.fields();
     EXPECT_NEAR(f.x[f.nSoil].y, 0.03, 1e-12);
@@ -101,7 +100,7 @@ TEST(WallMotion, RotatingWallStaysOnItsCircle) {
     EXPECT_NEAR(f.v[1].y, omega * 0.02, 1e-12); // omega x r at the start
     const int n = 1000;
     const double dt = 0.5 * M_PI / omega / n; // a quarter turn
-    for (int s = 0; s < n; ++s) cloud.evolve(dt);
+    for (int s = 0; s < n; ++s) cloud.evolve(s * dt, dt);
     EXPECT_NEAR(f.x[1].x, 0.1, 1e-12);
     EXPECT_NEAR(f.x[1].y, 0.02, 1e-12);
     EXPECT_NEAR(f.x[2].y, 0.05, 1e-12);
@@ -143,8 +142,8 @@ TEST(WallMotion, RotationRampsUpOverRampTime) {
         Dictionary::fromString("type ghostParticles; slip noSlip; betaMax 1; "
                                "rotation { origin (0 0 0); axis (0 0 1); omega 0.4; rampTime 0.5; }"),
         "blade", 0.01);
-    EXPECT_TRUE(g.rampsRotation());
-    EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.0).z, 0.0);
-    EXPECT_DOUBLE_EQ(g.angularVelocityAt(0.25).z, 0.2);
-    EXPECT_DOUBLE_EQ(g.angularVelocityAt(3.0).z, 0.4);
+    EXPECT_TRUE(g.motion().rampsRotation());
+    EXPECT_DOUBLE_EQ(g.motion().angularVelocityAt(0.0).z, 0.0);
+    EXPECT_DOUBLE_EQ(g.motion().angularVelocityAt(0.25).z, 0.2);
+    EXPECT_DOUBLE_EQ(g.motion().angularVelocityAt(3.0).z, 0.4);
 }

@@ -85,7 +85,7 @@ TEST(ElasticWave, PWaveSpeedWithinTwoPercent) {
     const double tA = 0.05 / c, tB = 0.3 / c;
     bool haveA = false;
     while (t < tB) {
-        cloud.evolve(dt);
+        cloud.evolve(t, dt);
         t += dt;
         if (!haveA && t >= tA) {
             x1 = peakPosition(cloud, rows, 0.16);

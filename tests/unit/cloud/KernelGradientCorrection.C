@@ -2,6 +2,7 @@
 // field is exact at every particle of a free patch, its edges and corners included; without it
 // the particles at the free surface see about half the strain rate.
 #include "cloud/SphCloud.H"
+#include "sph/CorrectionMatrix.H"
 #include "LatticeCloud.H"
 
 #include <cmath>

@@ -4,7 +4,7 @@
 // do every pass anew each step (fields() drops what was gathered). And the chunk claims of the
 // pair loop (RangeClaims.H) must do every particle once, whoever takes it.
 #include "LatticeCloud.H"
-#include "cloud/RangeClaims.H"
+#include "particles/RangeClaims.H"
 #include "cloud/SphCloud.H"
 
 #include <atomic>
@@ -60,10 +60,8 @@ void expectSameRun(const std::string& extra, const std::string& motion = rising)
         const double dtA = gathered.stableDeltaT(0.3, la), dtB = fresh.stableDeltaT(0.3, lb);
         ASSERT_EQ(dtA, dtB) << "step " << s;
         ASSERT_EQ(la, lb);
-        gathered.setWallTime(t + 0.5 * dtA);
-        fresh.setWallTime(t + 0.5 * dtA);
-        gathered.evolve(dtA);
-        fresh.evolve(dtA);
+        gathered.evolve(t, dtA);
+        fresh.evolve(t, dtA);
         t += dtA;
     }
     EXPECT_GT(t, 0.02) << "the piston has moved";

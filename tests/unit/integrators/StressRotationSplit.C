@@ -99,7 +99,7 @@ double quarterTurnError(int nSteps) {
     for (int k = 0; k < nSteps; ++k) {
         auto& g = cloud.fields(); // driven: the velocity of a rigid rotation at every step
         for (std::size_t i = 0; i < g.nSoil; ++i) g.v[i] = {-w * g.x[i].y, w * g.x[i].x, 0};
-        cloud.evolve(dt);
+        cloud.evolve(k * dt, dt);
     }
     const auto& f = cloud.fields();
     const SymmTensor exact = rotated(s0, w * T); // counter-clockwise by a quarter turn

@@ -135,7 +135,7 @@ TEST(ConservativeSmoothing, ConservesMomentumAndSmooths) {
     };
     double px0, w0, px1, w1;
     stats(cs, px0, w0);
-    cs.evolve(1e-7); // smoothing happens at the start of the step; the step itself changes almost nothing
+    cs.evolve(0.0, 1e-7); // smoothing happens at the start of the step; the step itself changes almost nothing
     stats(cs, px1, w1);
     EXPECT_NEAR(px1, px0, 1e-12 * std::abs(px0));
     // a relaxation by about alpha per step: the checkerboard loses about 5 % (it would be 2 alpha
@@ -168,7 +168,7 @@ TEST(ConservativeSmoothing, LinearCorrectionKeepsALinearFieldAtFreeSurfaces) {
             tensile + " }");
         SphCloud c("soil", props, b.geom, b.soil, nullptr);
         c.computeRates(); // the velocity gradient the correction uses
-        c.evolve(1e-9);
+        c.evolve(0.0, 1e-9);
         maxChange = 0;
         wiggleLeft = 0;
         const auto& f = c.fields();

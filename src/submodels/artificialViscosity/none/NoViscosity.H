@@ -1,7 +1,7 @@
 #pragma once
 /*---------------------------------------------------------------------------*\
 Description
-    No artificial viscosity: the term is compiled out of the interaction loop.
+    No artificial viscosity: the term is compiled out of the momentum sums.
 
 Usage
     artificialViscosity { type none; }
@@ -9,14 +9,15 @@ Usage
     | keyword | meaning                          | default |
     | type    | none                             | -       |
 \*---------------------------------------------------------------------------*/
-#include "submodels/artificialViscosity/ArtificialViscosity.H"
+#include "submodels/artificialViscosity/ViscosityModel.H"
 
 namespace sgf {
 
-class NoViscosity : public ArtificialViscosity {
+class NoViscosity : public ViscosityModel<NoViscosityFormula> {
 public:
     explicit NoViscosity(const Dictionary& d) { d.checkKeywords({"type"}); }
     bool active() const override { return false; }
+    NoViscosityFormula formula() const override { return {}; }
 };
 
 } // namespace sgf

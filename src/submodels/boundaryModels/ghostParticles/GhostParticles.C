@@ -6,25 +6,10 @@
 namespace sgf {
 
 GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, double) : BoundaryModel(d, name) {
-    d.checkKeywords({"type", "slip", "betaMax", "removeAt", "velocity", "rotation"});
-    if (d.found("rotation")) {
-        const Dictionary& r = d.subDict("rotation");
-        r.checkKeywords({"origin", "axis", "omega", "rampTime"});
-        rampTime_ = r.getOrDefault<double>("rampTime", 0.0);
-        if (rampTime_ < 0) r.error("rampTime", "expected a ramp time >= 0 [s]");
-        origin_ = r.getOrDefault<Vec3>("origin", Vec3{});
-        axis_ = r.get<Vec3>("axis");
-        if (!(mag(axis_) > 0)) r.error("axis", "the rotation axis is zero");
-        axis_ = (1.0 / mag(axis_)) * axis_;
-        omega_ = r.get<double>("omega");
-    }
-    const TokenList* vt = d.found("velocity") ? &d.stream("velocity") : nullptr;
-    if (vt && !vt->empty() && (*vt)[0].isWord() && (*vt)[0].text == "table") {
-        readTable(d, *vt);
-        velocity_ = velocityAt(times_.front());
-    } else {
-        velocity_ = d.getOrDefault<Vec3>("velocity", Vec3{});
-    }
+    std::vector<std::string> allowed{"type", "slip", "betaMax", "removeAt"};
+    for (const auto& k : WallMotion::keywords()) allowed.push_back(k);
+    d.checkKeywords(allowed);
+    readMotion(d);
     noSlip_ = d.getWordOrDefault("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip";
     betaMax_ = d.getOrDefault<double>("betaMax", 1.5);
     if (betaMax_ < 1.0) d.error("betaMax", "betaMax must be >= 1");
@@ -39,49 +24,36 @@ std::vector<std::string> GhostParticles::notes() const {
             " or more (GhostParticles.H, tests/regression/ghostWallStability.sh)"};
 }
 
-void GhostParticles::readTable(const Dictionary& d, const TokenList& t) {
-    // table ( (t (vx vy vz)) ... )
-    std::size_t i = 1;
-    auto bad = [&](const std::string& m) {
-        d.error("velocity",
-                m + (i < t.size() ? " at '" + t[i].text + "' (item " + std::to_string(i) + ")" : " at the end") +
-                    "; expected 'velocity table ((t0 (vx vy vz)) (t1 (vx vy vz)) ...);' with rising times");
-    };
-    auto expect = [&](char c) {
-        if (i >= t.size() || !t[i].isPunct(c)) bad(std::string("expected '") + c + "'");
-        ++i;
-    };
-    auto number = [&]() {
-        if (i >= t.size() || !t[i].isNumber()) bad("expected a number");
-        return t[i++].number;
-    };
-    expect('(');
-    while (i < t.size() && !t[i].isPunct(')')) {
-        expect('(');
-        const double time = number();
-        expect('(');
-        Vec3 v;
-        v.x = number();
-        v.y = number();
-        v.z = number();
-        expect(')');
-        expect(')');
-        if (!times_.empty() && !(time > times_.back())) bad("the times must rise");
-        times_.push_back(time);
-        values_.push_back(v);
-    }
-    expect(')');
-    if (i != t.size()) bad("nothing may follow the table");
-    if (times_.empty()) bad("the table is empty");
+void GhostParticles::checkParticles(bool planar, const Dictionary& d) {
+    planar_ = planar;
+    if (!planar && (!noSlip_ || betaMax_ != 1.0))
+        d.error("slip",
+                "wall '" + name() +
+                    "' was made from a region "
+                    "(it has no wall plane): use 'slip noSlip; betaMax 1;' (its ghosts take the wall's velocity)");
 }
 
-Vec3 GhostParticles::velocityAt(double t) const {
-    if (times_.empty()) return velocity_;
-    if (t <= times_.front()) return values_.front();
-    if (t >= times_.back()) return values_.back();
-    const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
-    const double a = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
-    return (1 - a) * values_[k - 1] + a * values_[k];
+bool GhostParticles::partners(const ContactCentre& a, const WallParticles& w, const int* j, int n,
+                              WallPartner* out) const {
+    // docs/theory.md Eq. 8.1, 8.2 (the study's Eq. 3-60, 3-61)
+    for (int k = 0; k < n; ++k) {
+        const long jj = j[k];
+        const Vec3 r = a.x - w.x[jj];
+        const Vec3& nw = w.normal[jj - w.begin];
+        const double dB = w.distance[jj - w.begin];
+        const double dA = r.x * nw.x + r.y * nw.y + r.z * nw.z - dB;
+        WallPartner& p = out[k];
+        // the wall particle's own velocity: the wall's, or omega x r on a rotating one
+        p.v = ghostVelocity(a.v, w.v[jj], nw, dA, dB, betaMax_, noSlip_, w.dMin);
+        p.rho = a.rho;
+        p.c = a.c;
+        p.vol = w.m[jj] / a.rho;
+        if (!a.needStress) continue;
+        p.P = noSlip_ ? a.P : mirror(a.P, nw);
+        if (a.R) p.R = noSlip_ ? *a.R : mirror(*a.R, nw);
+        if (a.Binv) p.Binv = noSlip_ ? *a.Binv : mirror(*a.Binv, nw);
+    }
+    return true;
 }
 
 SGF_REGISTER(BoundaryModel, GhostParticles, "ghostParticles",

@@ -44,7 +44,16 @@ Usage
     |          | its ghosts take its velocity omega x r                   | none    |
     | velocity | translation velocity of the wall [m/s], a vector or `table ((t (vx vy vz)) ...)`;
     |          | its particles move with it and the ghosts' no-slip velocity is
-    |          | taken from it                                      | (0 0 0) |
+    |          | taken from it (WallMotion.H)                       | (0 0 0) |
+
+    Contact (BoundaryModel.H): a ghost is a partner in every SPH sum of the
+    soil particle, with the velocity above, the soil particle's density and
+    sound speed, the volume m_B / rho_A, and A's stress (noSlip) or its mirror
+    (freeSlip), likewise the artificial stress and the kernel correction.
+    Planar walls that do not rotate keep the soil out of their plane
+    (cloud/walls/PenetrationGuard.H). A wall made from a region (its particles
+    carry no wall normal) needs `slip noSlip; betaMax 1;`: its ghosts then take
+    the wall's velocity.
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
@@ -57,26 +66,16 @@ namespace sgf {
 class GhostParticles : public BoundaryModel {
 public:
     GhostParticles(const Dictionary& d, const std::string& name, double dx);
-    BoundaryKind kind() const override { return BoundaryKind::ghost; }
+    bool hasParticles() const override { return true; }
     bool noSlip() const { return noSlip_; }
     double betaMax() const { return betaMax_; }
     /// A warning for noSlip ghosts with betaMax below 1.5 (Description: Stability).
     std::vector<std::string> notes() const override;
-    /// Translation velocity of the wall at the start (zero for a fixed wall).
-    const Vec3& velocity() const { return velocity_; }
-    /// Translation velocity at time t (the table's, linear between its points).
-    Vec3 velocityAt(double t) const;
-    /// True when the velocity changes with time (a table).
-    bool timeDependent() const { return times_.size() > 1; }
-    /// Rigid rotation (omega == 0: none): angular velocity vector and a point on the axis.
-    bool rotates() const { return omega_ != 0.0; }
-    /// Angular velocity at time t (ramped over rampTime).
-    Vec3 angularVelocityAt(double t) const {
-        const double f = rampTime_ > 0 ? std::clamp(t / rampTime_, 0.0, 1.0) : 1.0;
-        return (f * omega_) * axis_;
-    }
-    bool rampsRotation() const { return rampTime_ > 0; }
-    const Vec3& rotationOrigin() const { return origin_; }
+    bool partners(const ContactCentre& a, const WallParticles& w, const int* j, int n, WallPartner* out) const override;
+    /// Planar walls that do not rotate.
+    bool guardsPenetration() const override { return !motion_.rotates() && planar_; }
+    /// A wall without a plane (made from a region) needs noSlip and betaMax 1.
+    void checkParticles(bool planar, const Dictionary& d) override;
 
     /// Velocity of ghost B seen by soil particle A (n: unit wall normal into the soil).
     static Vec3 ghostVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, double dA, double dB, double betaMax,
@@ -88,15 +87,9 @@ public:
     }
 
 private:
-    void readTable(const Dictionary& d, const TokenList& t);
     bool noSlip_;
     double betaMax_;
-    Vec3 velocity_;
-    double omega_ = 0; ///< rotation rate [rad/s]
-    double rampTime_ = 0; ///< time to reach omega_ [s]
-    Vec3 axis_{0, 0, 1}, origin_;
-    std::vector<double> times_; ///< velocity table
-    std::vector<Vec3> values_;
+    bool planar_ = true; ///< set by checkParticles
 };
 
 } // namespace sgf

@@ -1,6 +1,8 @@
 #include "submodels/boundaryModels/periodic/Periodic.H"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace sgf {
 
@@ -32,6 +34,23 @@ Vec3 Periodic::wrap(Vec3& x) const {
     const Vec3 s = (-k * period_) * n_;
     x += s;
     return s;
+}
+
+void Periodic::checkSoil(const std::vector<Vec3>& x, std::size_t nSoil, double reach, const Dictionary& d) const {
+    if (period_ < 2 * reach)
+        d.error("period",
+                "period " + std::to_string(period_) + " m is shorter than twice the kernel reach (2 x " +
+                    std::to_string(reach) + " m): make the box wider");
+    // the soil must fill the period: wider, and the wrap puts particles onto others
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < nSoil; ++i) {
+        lo = std::min(lo, distance(x[i]));
+        hi = std::max(hi, distance(x[i]));
+    }
+    if (nSoil > 0 && hi - lo > period_)
+        d.error("period",
+                "the soil spans " + std::to_string(hi - lo) + " m along the normal, more than the period " +
+                    std::to_string(period_) + " m: the faces must enclose it");
 }
 
 SGF_REGISTER(BoundaryModel, Periodic, "periodic", "a pair of periodic planes (point, normal, period)")

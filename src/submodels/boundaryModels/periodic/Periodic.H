@@ -38,14 +38,17 @@ namespace sgf {
 class Periodic : public BoundaryModel {
 public:
     Periodic(const Dictionary& d, const std::string& name, double dx);
-    BoundaryKind kind() const override { return BoundaryKind::periodic; }
+    bool hasParticles() const override { return false; }
     double period() const { return period_; }
     /// Distance from the lower face along the normal (the box is [0, period)).
     double distance(const Vec3& x) const { return dot(x - p_, n_); }
     /// The lower face's transform (its soil copied by +period) and the upper face's (by -period).
     std::vector<ImageTransform> imageTransforms() const override;
     /// Put x back into the box by whole periods; returns the shift applied (zero inside).
-    Vec3 wrap(Vec3& x) const;
+    Vec3 wrap(Vec3& x) const override;
+    bool wraps() const override { return true; }
+    /// The period must exceed twice the kernel reach, and the soil fit in it.
+    void checkSoil(const std::vector<Vec3>& x, std::size_t nSoil, double reach, const Dictionary& d) const override;
 
 private:
     Vec3 p_, n_;

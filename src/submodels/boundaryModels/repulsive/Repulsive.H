@@ -5,7 +5,9 @@ Description
     at distance r < r0 pushes a soil particle with the Lennard-Jones-type force
     per unit mass
         F = D [ (r0/r)^p1 - (r0/r)^p2 ] r_vec / r^2.
-    The wall particles do not enter the SPH sums (cheap in 3-D).
+    The wall particles do not enter the SPH sums (cheap in 3-D): their
+    contact (BoundaryModel.H) is this push alone. The wall may move
+    (`velocity`, `rotation`: WallMotion.H).
 
 Usage
     left { type repulsive; D 10; r0 0.002; p1 12; p2 4; }
@@ -14,6 +16,8 @@ Usage
     | D       | strength, of the order of (max speed)^2   | m^2/s^2   | -              |
     | r0      | cut-off distance                          | m         | particle spacing |
     | p1, p2  | exponents                                 | -         | 12, 4          |
+    | velocity, rotation | the wall's motion (WallMotion.H)  |           | at rest        |
+    | removeAt | time at which the wall vanishes          | s         | never          |
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
@@ -25,7 +29,9 @@ namespace sgf {
 class Repulsive : public BoundaryModel {
 public:
     Repulsive(const Dictionary& d, const std::string& name, double dx);
-    BoundaryKind kind() const override { return BoundaryKind::repulsive; }
+    bool hasParticles() const override { return true; }
+    bool pushes(const ContactCentre& a, const WallParticles& w, const int* j, const double* r2, int n,
+                Vec3* out) const override;
     double D() const { return D_; }
     double r0() const { return r0_; }
     int p1() const { return p1_; }

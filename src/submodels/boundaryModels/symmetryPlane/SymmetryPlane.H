@@ -22,7 +22,7 @@ namespace sgf {
 class SymmetryPlane : public BoundaryModel {
 public:
     SymmetryPlane(const Dictionary& d, const std::string& name, double dx);
-    BoundaryKind kind() const override { return BoundaryKind::symmetry; }
+    bool hasParticles() const override { return false; }
     const Vec3& point() const { return p_; }
     const Vec3& normal() const { return n_; }
 

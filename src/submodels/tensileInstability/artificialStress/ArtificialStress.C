@@ -24,6 +24,11 @@ std::string ArtificialStress::describe() const {
     return s.str();
 }
 
+void ArtificialStress::setup(const Kernel& kernel, double dx) {
+    const double Wdx = kernel.W(dx), n = n_;
+    weight_ = kernel.tabulate([&](double r) { return std::pow(kernel.W(r) / Wdx, n); });
+}
+
 bool ArtificialStress::tensor(const SymmTensor& s, double rho, double epsilon, SymmTensor& R) {
     R = SymmTensor{};
     // Gershgorin: every eigenvalue is below max_i (s_ii + sum_j!=i |s_ij|)

@@ -12,7 +12,8 @@ Description
     and rotated back. A particle whose stress has no tensile principal value
     (checked first by a Gershgorin bound, without the eigen-solver) has R = 0,
     and an evaluation in which no particle is in tension runs the pair loop
-    without the term: a scene without tension pays nothing for it.
+    without the term: a scene without tension pays nothing for it. (This is
+    the pair-stress hook of TensileInstability.H, with w = f^n.)
 
     removeMeanField: on a regular lattice the term does not vanish for a
     smooth R field: it acts as an extra stress c R, with c the f^n-weighted
@@ -42,8 +43,14 @@ namespace sgf {
 class ArtificialStress : public TensileInstability {
 public:
     explicit ArtificialStress(const Dictionary& d);
-    Kind kind() const override { return Kind::artificialStress; }
     std::string describe() const override;
+    /// f^n = (W(r)/W(dx))^n, tabulated against r^2.
+    void setup(const Kernel& kernel, double dx) override;
+    const KernelTable* pairStressWeight() const override { return &weight_; }
+    bool particleStress(const SymmTensor& sigma, double rho, SymmTensor& R) const override {
+        return tensor(sigma, rho, epsilon_, R);
+    }
+    bool removesMeanWeight() const override { return removeMeanField_; }
     double epsilon() const { return epsilon_; }
     double exponent() const { return n_; }
     bool removeMeanField() const { return removeMeanField_; }
@@ -54,6 +61,7 @@ public:
 private:
     double epsilon_ = 0.3, n_ = 4;
     bool removeMeanField_ = false;
+    KernelTable weight_;
 };
 
 } // namespace sgf

@@ -28,52 +28,69 @@ Vec3 ConservativeSmoothing::gradientTimes(const ParticleFields& f, int i, int j,
             (D.xz - w.y) * d.x + (D.yz - w.x) * d.y + D.zz * d.z};
 }
 
-void ConservativeSmoothing::apply(ParticleFields& f, const NeighbourList& nl, const KernelTable& W,
-                                  const std::vector<long>& ranges, const InteractionInput& in) {
+void ConservativeSmoothing::beforeStep(const NeighbourPass& pass) {
+    if (pass.dim == 3)
+        smooth<3>(pass);
+    else
+        smooth<2>(pass);
+}
+
+template <int D> void ConservativeSmoothing::smooth(const NeighbourPass& pass) {
+    ParticleFields& f = pass.f;
+    const KernelTable& W = pass.kernel.valueTable();
     const long nSoil = static_cast<long>(f.nSoil);
-    const int wallBegin = static_cast<int>(f.nSoil), wallEnd = static_cast<int>(f.nSoil + f.nWall);
     dv_.assign(nSoil, Vec3{});
     drho_.assign(nSoil, 0.0);
-    const auto& off = nl.offsets();
-    const auto& cand = nl.candidates();
-    const int T = static_cast<int>(ranges.size()) - 1;
-#pragma omp parallel num_threads(T)
-    for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads())
-        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
+    const Vec3* x = f.x.data();
+    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(pass.ranges.size()) - 1));
+    forEachCentre<D>(
+        pass.nl, pass.ranges, [x](long j) -> const Vec3& { return x[j]; }, W.rc2, nSoil,
+        static_cast<long>(f.nSoil + f.nWall),
+        [&](long i, const PairRanges& nb) {
             Vec3 dv;
             double dr = 0;
-            for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-                const int j = cand[k];
+            auto particle = [&](int q) {
+                const int j = nb.j[q];
                 const Vec3 r = f.x[i] - f.x[j];
-                const double r2 = mag2(r);
-                if (r2 >= W.rc2) continue;
-                if (j >= wallBegin && j < wallEnd) {
-                    const WallPairParams& w = (*in.walls)[f.material[j]];
-                    if (w.kind != BoundaryKind::ghost) continue; // a repulsive wall only pushes
-                    const Vec3& n = (*in.wallNormal)[j - wallBegin];
-                    const double dB = (*in.wallDistance)[j - wallBegin];
-                    const Vec3 vg = GhostParticles::ghostVelocity(f.v[i], f.v[j], n, dot(r, n) - dB, dB, w.betaMax,
-                                                                  w.noSlip, in.dMin);
-                    Vec3 e = vg - f.v[i];
-                    if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
-                    dv += (f.m[j] / f.rho[i] * W(r2)) * e;
-                    continue;
-                }
-                const double w = 2.0 * f.m[j] / (f.rho[i] + f.rho[j]) * W(r2);
+                const double w = 2.0 * f.m[j] / (f.rho[i] + f.rho[j]) * W(nb.r2[q]);
                 Vec3 e = f.v[j] - f.v[i];
                 // 1/2 (L_i + L_j)(x_j - x_i), antisymmetric (images carry their source's mapped rates)
                 if (linear_) e -= gradientTimes(f, i, j, -1.0 * r);
                 dv += w * e;
                 dr += w * (f.rho[j] - f.rho[i]);
+            };
+            for (int q = 0; q < nb.soilEnd; ++q) particle(q);
+            if (nb.wallEnd > nb.soilEnd) {
+                // a wall partner has the centre's density (no density difference) and the
+                // centre's velocity gradient
+                ContactCentre c;
+                c.x = f.x[i];
+                c.v = f.v[i];
+                c.rho = f.rho[i];
+                c.needStress = false;
+                WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
+                forEachWallContact(
+                    pass.walls, c, nb, buf,
+                    [&](int q0, int q1, const WallPartner* wp) {
+                        for (int q = q0; q < q1; ++q) {
+                            const Vec3 r = f.x[i] - f.x[nb.j[q]];
+                            Vec3 e = wp[q - q0].v - f.v[i];
+                            if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
+                            dv += (wp[q - q0].vol * W(nb.r2[q])) * e;
+                        }
+                    },
+                    [](int, int, const Vec3*) {});
             }
+            for (int q = nb.wallEnd; q < nb.n; ++q) particle(q);
             dv_[i] = alpha_ * dv;
             drho_[i] = alpha_ * dr;
-        }
-        // applied once every increment is known (the sums read the neighbours' old values),
-        // each thread on its own range as everywhere else
+        });
+    // applied once every increment is known (the sums read the neighbours' old values),
+    // each thread on its own range as everywhere else
+    const int T = static_cast<int>(pass.ranges.size()) - 1;
 #pragma omp parallel num_threads(T)
     for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads())
-        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
+        for (long i = pass.ranges[t]; i < pass.ranges[t + 1]; ++i) {
             f.v[i] += dv_[i];
             f.rho[i] += drho_[i];
         }

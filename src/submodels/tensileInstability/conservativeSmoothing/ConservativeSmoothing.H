@@ -6,10 +6,11 @@ Description
     relaxed towards their neighbour average,
         v_i <- v_i + alpha sum_j (2 m_j / (rho_i + rho_j)) (v_j - v_i) W_ij
         rho_i <- rho_i + alpha sum_j (2 m_j / (rho_i + rho_j)) (rho_j - rho_i) W_ij
-    over soil neighbours, symmetry images and ghost-wall particles; a ghost
-    takes part with the velocity it has in the interaction loop (Zhu's
-    no-slip or free-slip value, GhostParticles.H) and the soil particle's
-    density, so a clamped end stays clamped. (Leaving the walls out pulls the
+    over soil neighbours, symmetry images and wall particles as their
+    boundary models make them partners (WallContacts.H): a ghost takes part
+    with the velocity it has in the momentum sums (Zhu's no-slip or free-slip
+    value, GhostParticles.H) and the soil particle's density, so a clamped
+    end stays clamped; a repulsive wall particle takes no part. (Leaving the walls out pulls the
     particles at a clamp towards the free-moving ones above: a clamped beam
     then swings as if pinned, at twice its period.) Between soil particles
     the pair weight m_i m_j / rhobar_ij W_ij is symmetric: momentum is
@@ -36,10 +37,6 @@ Usage
     | linearCorrection | smooth only what the velocity gradient does not  | no      |
     |                  | explain (keeps linear fields exactly)            |         |
 \*---------------------------------------------------------------------------*/
-#include "cloud/Interactions.H"
-#include "particles/NeighbourList.H"
-#include "particles/ParticleFields.H"
-#include "submodels/kernels/Kernel.H"
 #include "submodels/tensileInstability/TensileInstability.H"
 
 #include <vector>
@@ -49,18 +46,17 @@ namespace sgf {
 class ConservativeSmoothing : public TensileInstability {
 public:
     explicit ConservativeSmoothing(const Dictionary& d);
-    Kind kind() const override { return Kind::conservativeSmoothing; }
     std::string describe() const override;
     double alpha() const { return alpha_; }
 
     /// Smooth v and rho of the soil [0, nSoil), each thread over its range of centres.
-    /// `W` tabulates the kernel value against r^2; `walls` gives the ghost walls (as the pair loop's).
-    void apply(ParticleFields& f, const NeighbourList& nl, const KernelTable& W, const std::vector<long>& ranges,
-               const InteractionInput& walls);
+    bool passesBeforeStep() const override { return true; }
+    void beforeStep(const NeighbourPass& pass) override;
 
 private:
     /// 1/2 (L_i + L_j) d, L the velocity gradient of the last evaluation.
     static Vec3 gradientTimes(const ParticleFields& f, int i, int j, const Vec3& d);
+    template <int D> void smooth(const NeighbourPass& pass);
     double alpha_ = 0.05;
     bool linear_ = false;
     std::vector<Vec3> dv_;

@@ -17,7 +17,6 @@ namespace sgf {
 class NoTensileCorrection : public TensileInstability {
 public:
     explicit NoTensileCorrection(const Dictionary& d) { d.checkKeywords({"type"}); }
-    Kind kind() const override { return Kind::none; }
     std::string describe() const override { return "none"; }
 };
 

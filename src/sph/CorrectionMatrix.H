@@ -15,18 +15,22 @@ Description
     (`yes`) uses the same inverse, without the limit.
 
     The matrices need the whole neighbourhood before the pair loop, so they
-    take a pass of their own: one sweep of the pairs inside the support with
-    positions and volumes only. A ghost wall particle counts with the soil
-    particle's density, as in the pair loop; a repulsive wall particle does not
-    count. Images take their source's matrix, mapped.
+    take a pass of their own (particles/PairLoop.H): one sweep of the pairs
+    inside the support with positions and volumes only. A ghost wall particle
+    counts with the soil particle's density, as in the pair loop; a repulsive
+    wall particle does not
+    count (their boundary models' partners, WallContacts.H). Images take
+    their source's matrix, mapped.
 
     The same pass gives the mean artificial-stress weight of each particle
-    for `artificialStress { removeMeanField yes; }` (ArtificialStress.H):
-        c_i = sum_j V_j f_ij^n r_ij^2 F_ij / sum_j V_j r_ij^2 F_ij = tr C / tr B.
+    for `artificialStress { removeMeanField yes; }` (ArtificialStress.H; w = f^n):
+        c_i = sum_j V_j w_ij r_ij^2 F_ij / sum_j V_j r_ij^2 F_ij = tr C / tr B.
 \*---------------------------------------------------------------------------*/
-#include "cloud/PackedState.H"
 #include "particles/NeighbourList.H"
+#include "particles/PairLoop.H"
 #include "particles/ParticleFields.H"
+#include "sph/PackedState.H"
+#include "sph/WallContacts.H"
 #include "submodels/kernels/Kernel.H"
 
 #include <algorithm>
@@ -75,45 +79,35 @@ inline SymmTensor limitCorrection(const SymmTensor& Binv) {
     return I + s * (Binv - I);
 }
 
-/// Binv[i] for the soil particles of each thread range; `repulsiveWall[w]` marks the walls whose
-/// particles do not count. With asF (the f^n table) also asMean[i] = c_i. Without `inverse` only
-/// asMean is made (it needs tr B alone: the mean-field artificial stress without `full`).
+/// Binv[i] for the soil particles of each thread range; the walls count as their boundary
+/// models say (a ghost with the soil particle's density, a repulsive particle not at all). With
+/// weight (a pair-stress weight table) also meanWeight[i] = c_i. Without `inverse` only
+/// meanWeight is made (it needs tr B alone: the mean-field artificial stress without `full`).
 template <int D> void correctionMatrices(const ParticleFields& f, const std::vector<PackedParticle<D>>& p,
                                          const NeighbourList& nl, const std::vector<long>& ranges,
-                                         const KernelTable& kernelF, const std::vector<char>& repulsiveWall,
-                                         std::vector<SymmTensor>& Binv, const KernelTable* asF = nullptr,
-                                         std::vector<double>* asMean = nullptr, bool inverse = true) {
-    const int nSoil = static_cast<int>(f.nSoil), wallEnd = static_cast<int>(f.nSoil + f.nWall);
-    const auto& off = nl.offsets();
-    const int* cand = nl.candidates().data();
-    const double rc2 = kernelF.rc2;
-    const int nThreads = static_cast<int>(ranges.size()) - 1;
-#pragma omp parallel num_threads(nThreads)
-    for (int t = omp_get_thread_num(); t < nThreads; t += omp_get_num_threads())
-        for (long i = ranges[t]; i < ranges[t + 1]; ++i) {
-            const PackedParticle<D>& a = p[i];
+                                         const KernelTable& kernelF, const WallContacts& walls,
+                                         std::vector<SymmTensor>& Binv, const KernelTable* weight = nullptr,
+                                         std::vector<double>* meanWeight = nullptr, bool inverse = true) {
+    const long wallBegin = static_cast<long>(f.nSoil), wallEnd = static_cast<long>(f.nSoil + f.nWall);
+    const PackedParticle<D>* pk = p.data();
+    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(ranges.size()) - 1));
+    forEachCentre<D>(
+        nl, ranges, [pk](long j) -> const PackedParticle<D>& { return pk[j]; }, kernelF.rc2, wallBegin, wallEnd,
+        [&](long i, const PairRanges& nb) {
+            const PackedParticle<D>& a = pk[i];
             double Bxx = 0, Bxy = 0, Bxz = 0, Byy = 0, Byz = 0, Bzz = 0, trC = 0;
-            for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-                const int j = cand[k];
-                const PackedParticle<D>& b = p[j];
+            auto add = [&](int q, double vol) {
+                const PackedParticle<D>& b = pk[nb.j[q]];
+                const double r2 = nb.r2[q];
                 const double rx = a.x - b.x, ry = a.y - b.y;
-                double rz = 0.0, r2 = rx * rx + ry * ry;
-                if constexpr (D == 3) {
-                    rz = a.z - b.z;
-                    r2 += rz * rz;
-                }
-                if (!(r2 < rc2)) continue;
-                double vol = b.vol;
-                if (j >= nSoil && j < wallEnd) {
-                    if (repulsiveWall[f.material[j]]) continue;
-                    vol = b.m / a.rho;
-                }
+                double rz = 0.0;
+                if constexpr (D == 3) rz = a.z - b.z;
                 const double s = -vol * kernelF(r2); // -vol r (x) F r
-                if (asF) trC += s * r2 * (*asF)(r2);
-                if (!inverse) {
+                if (weight) trC += s * r2 * (*weight)(r2);
+                if (!inverse) { // tr B only
                     Bxx += s * r2;
-                    continue;
-                } // tr B only
+                    return;
+                }
                 Bxx += s * rx * rx;
                 Bxy += s * rx * ry;
                 Byy += s * ry * ry;
@@ -122,11 +116,28 @@ template <int D> void correctionMatrices(const ParticleFields& f, const std::vec
                     Byz += s * ry * rz;
                     Bzz += s * rz * rz;
                 }
+            };
+            for (int q = 0; q < nb.soilEnd; ++q) add(q, pk[nb.j[q]].vol);
+            if (nb.wallEnd > nb.soilEnd) {
+                ContactCentre c;
+                c.x = a.pos();
+                c.v = a.vel();
+                c.rho = a.rho;
+                c.c = a.c;
+                c.needStress = false; // volumes only
+                WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
+                forEachWallContact(
+                    walls, c, nb, buf,
+                    [&](int q0, int q1, const WallPartner* w) {
+                        for (int q = q0; q < q1; ++q) add(q, w[q - q0].vol);
+                    },
+                    [](int, int, const Vec3*) {});
             }
+            for (int q = nb.wallEnd; q < nb.n; ++q) add(q, pk[nb.j[q]].vol);
             if (inverse) Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));
             const double trB = Bxx + Byy + Bzz;
-            if (asMean) (*asMean)[i] = trB > 0 ? trC / trB : 0.0;
-        }
+            if (meanWeight) (*meanWeight)[i] = trB > 0 ? trC / trB : 0.0;
+        });
 }
 
 } // namespace sgf

@@ -1,4 +1,4 @@
-#include "submodels/boundaryModels/ghostParticles/PenetrationGuard.H"
+#include "cloud/walls/PenetrationGuard.H"
 
 #include <algorithm>
 #include <cmath>
