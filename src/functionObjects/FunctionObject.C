@@ -5,6 +5,8 @@
 
 namespace sgf {
 
+SGF_REGISTER_FAMILY(FunctionObject, "functions", "controlDict functions { <name> { type ...; } }", 80);
+
 FunctionObject::FunctionObject(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
     : name_(name), ctx_(ctx), interval_(d.getOrDefault<long>("executeInterval", 1)) {
     if (interval_ < 1) d.error("executeInterval", "executeInterval must be >= 1");

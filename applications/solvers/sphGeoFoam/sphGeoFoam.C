@@ -17,10 +17,10 @@ Usage
 #include "cloud/RunGuards.H"
 #include "cloud/SphCloud.H"
 #include "core/args/ArgList.H"
+#include "core/selection/Families.H"
 #include "core/time/Time.H"
 #include "functionObjects/FunctionObject.H"
 #include "io/AtomicFiles.H"
-#include "submodels/softeningLaws/SofteningLaw.H"
 
 #include <cstdio>
 #include <filesystem>
@@ -34,49 +34,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The model families by the keyword that selects them in the case's dictionaries.
-const std::vector<std::pair<std::string, std::string>>& families() {
-    static const std::vector<std::pair<std::string, std::string>> f = {
-        {"kernel", "cloudProperties kernel { type ...; }"},
-        {"materials", "cloudProperties materials { <name> { type ...; } }"},
-        {"softening", "a material's softening { type ...; }"},
-        {"boundaries", "cloudProperties boundaries { <wall> { type ...; } }"},
-        {"integrator", "cloudProperties integrator { type ...; }"},
-        {"artificialViscosity", "cloudProperties artificialViscosity { type ...; }"},
-        {"tensileInstability", "cloudProperties tensileInstability { type ...; }"},
-        {"functions", "controlDict functions { <name> { type ...; } }"}};
-    return f;
-}
-
-template <class Family> std::map<std::string, std::string> described() {
-    std::map<std::string, std::string> d;
-    for (const auto& n : Family::Registry::names()) d[n] = Family::Registry::descriptions()[n];
-    return d;
-}
-
+/// The models of the family selected by `family` (the keyword of its SGF_REGISTER_FAMILY line), a line each.
 bool listFamily(const std::string& family) {
-    std::map<std::string, std::string> models;
-    if (family == "kernel")
-        models = described<Kernel>();
-    else if (family == "materials")
-        models = described<ConstitutiveModel>();
-    else if (family == "softening")
-        models = described<SofteningLaw>();
-    else if (family == "boundaries")
-        models = described<BoundaryModel>();
-    else if (family == "integrator")
-        models = described<Integrator>();
-    else if (family == "artificialViscosity")
-        models = described<ArtificialViscosity>();
-    else if (family == "tensileInstability")
-        models = described<TensileInstability>();
-    else if (family == "functions")
-        models = described<FunctionObject>();
-    else {
+    const ModelFamily* selected = Families::find(family);
+    if (!selected) {
         std::cerr << "-list: unknown family '" << family << "'. Valid (the keywords that select the models):\n";
-        for (const auto& [name, where] : families()) std::cerr << "    " << name << "  (" << where << ")\n";
+        for (const ModelFamily* f : Families::all()) std::cerr << "    " << f->keyword << "  (" << f->where << ")\n";
         return false;
     }
+    const ModelFamily::Models models = selected->models();
     std::size_t w = 0;
     for (const auto& m : models) w = std::max(w, m.first.size());
     for (const auto& [name, what] : models) std::cout << name << std::string(w + 2 - name.size(), ' ') << what << '\n';

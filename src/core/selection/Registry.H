@@ -10,8 +10,12 @@ Description
 
     Family::New(dict, ...) reads `type` and builds the model; an unknown name
     is an error naming the file, line and every valid name (sorted).
+
+    The family itself is listed in the Families index (Families.H) with one
+    SGF_REGISTER_FAMILY line next to its base class.
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
+#include "core/selection/Families.H"
 
 #include <functional>
 #include <map>

@@ -2,6 +2,9 @@
 
 namespace sgf {
 
+SGF_REGISTER_FAMILY(ArtificialViscosity, "artificialViscosity", "cloudProperties artificialViscosity { type ...; }",
+                    60);
+
 std::unique_ptr<ArtificialViscosity> ArtificialViscosity::New(const Dictionary& d) {
     return Registry::lookup(d, "artificial viscosity")(d);
 }

@@ -2,6 +2,8 @@
 
 namespace sgf {
 
+SGF_REGISTER_FAMILY(BoundaryModel, "boundaries", "cloudProperties boundaries { <wall> { type ...; } }", 40);
+
 std::unique_ptr<BoundaryModel> BoundaryModel::New(const Dictionary& d, const std::string& name, double dx) {
     return Registry::lookup(d, "boundary model")(d, name, dx);
 }

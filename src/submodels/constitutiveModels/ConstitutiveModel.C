@@ -4,6 +4,8 @@
 
 namespace sgf {
 
+SGF_REGISTER_FAMILY(ConstitutiveModel, "materials", "cloudProperties materials { <name> { type ...; } }", 20);
+
 ElasticConstants ElasticConstants::read(const Dictionary& d) {
     const char* names[4] = {"E", "nu", "K", "G"};
     int n = 0;

@@ -5,6 +5,8 @@
 
 namespace sgf {
 
+SGF_REGISTER_FAMILY(Kernel, "kernel", "cloudProperties kernel { type ...; }", 10);
+
 std::unique_ptr<Kernel> Kernel::New(const Dictionary& d, int dim, double h) {
     return Registry::lookup(d, "kernel")(d, dim, h);
 }
