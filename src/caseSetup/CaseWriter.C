@@ -1,6 +1,7 @@
 // writeParticleSetup: the start time folder (atomic), the bounding mesh, case.foam, stubs.
 #include "caseSetup/CaseSetupDetail.H"
 #include "cloud/CaseState.H"
+#include "core/time/TimeFolders.H"
 #include "io/AtomicFiles.H"
 #include "io/FoamCloudIO.H"
 #include "io/FoamFile.H"

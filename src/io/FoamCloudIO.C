@@ -1,7 +1,8 @@
 /*---------------------------------------------------------------------------*\
 Description
     Implementation of FoamCloudIO.H: OpenFOAM lagrangian clouds (ascii and
-    binary), the one-cell bounding mesh, case.foam and time folder listing.
+    binary), the one-cell bounding mesh and case.foam (the time folders of a
+    case: core/time/TimeFolders.H).
 \*---------------------------------------------------------------------------*/
 #include "io/FoamCloudIO.H"
 
@@ -9,10 +10,8 @@ Description
 #include "io/FoamFile.H"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <limits>
 #include <set>
 #include <unistd.h>
@@ -304,28 +303,6 @@ void writeFoamSystemStubs(const fs::path& caseDir) {
     if (!fs::exists(sys / "fvSolution"))
         writeFileAtomic(sys / "fvSolution",
                         foamFileHeader("dictionary", "system", "fvSolution") + "solvers {}\n" + foamFileFooter());
-}
-
-std::vector<std::pair<double, std::string>> listTimeFolders(const fs::path& caseDir) {
-    std::vector<std::pair<double, std::string>> out;
-    std::error_code ec;
-    for (fs::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec)) {
-        if (!it->is_directory(ec)) continue;
-        const std::string n = it->path().filename().string();
-        if (n.empty() || n[0] == '.' || n == "constant" || n == "system") continue;
-        const char c0 = n[0];
-        const char c1 = n.size() > 1 ? n[1] : '\0';
-        const bool looksNumeric = std::isdigit(static_cast<unsigned char>(c0)) ||
-            ((c0 == '-' || c0 == '+' || c0 == '.') && (std::isdigit(static_cast<unsigned char>(c1)) || c1 == '.'));
-        if (!looksNumeric) continue;
-        char* stop = nullptr;
-        const double v = std::strtod(n.c_str(), &stop);
-        if (stop != n.c_str() + n.size() || !std::isfinite(v)) continue;
-        out.emplace_back(v, n);
-    }
-    if (ec) throw RunError("cannot list '" + caseDir.string() + "': " + ec.message());
-    std::sort(out.begin(), out.end());
-    return out;
 }
 
 } // namespace sgf

@@ -75,8 +75,4 @@ void writeCaseFoam(const std::filesystem::path& caseDir);
 /// absent: foamToVTK needs them. system/controlDict is the case's own.
 void writeFoamSystemStubs(const std::filesystem::path& caseDir);
 
-/// Numeric folder names in `caseDir`, sorted by value (ties by name).
-/// Hidden folders (temp folders), constant, system and non-numbers skipped.
-std::vector<std::pair<double, std::string>> listTimeFolders(const std::filesystem::path& caseDir);
-
 } // namespace sgf

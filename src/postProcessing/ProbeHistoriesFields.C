@@ -3,6 +3,7 @@
 
 #include "cloud/CaseState.H"
 #include "core/error/Error.H"
+#include "core/time/TimeFolders.H"
 #include "io/FoamCloudIO.H"
 #include "io/Hdf5CloudIO.H"
 

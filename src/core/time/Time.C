@@ -1,5 +1,5 @@
 #include "core/time/Time.H"
-#include "io/FoamCloudIO.H"
+#include "core/time/TimeFolders.H"
 
 #include <chrono>
 #include <cmath>

@@ -3,6 +3,7 @@
 #include "io/FoamCloudIO.H"
 
 #include "core/error/Error.H"
+#include "core/time/TimeFolders.H"
 #include "io/FoamFile.H"
 #include "CloudIOTestUtil.H"
 

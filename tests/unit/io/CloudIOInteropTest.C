@@ -5,6 +5,7 @@
 //   <dir>/hdf5/run.h5 + run.xmf the same clouds in HDF5/XDMF3
 //   <dir>/expected.json         counts, field kinds and sample values
 // Without it the test writes to a temp dir, checks the files and removes them.
+#include "core/time/TimeFolders.H"
 #include "io/FoamCloudIO.H"
 #include "io/FoamFile.H"
 #include "io/Hdf5CloudIO.H"
