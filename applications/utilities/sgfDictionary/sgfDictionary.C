@@ -5,7 +5,7 @@ Application
 Description
     Read or set one entry of a dictionary file through the suite's own
     dictionary reader, like OpenFOAM's foamDictionary, keeping the file's
-    comments and layout (core/dictionary/DictionaryEdit.H). The tutorials'
+    comments and layout (io/DictionaryEdit.H). The tutorials'
     Allruns set their run copies' entries with it (etc/RunFunctions setEntry).
 
 Usage
@@ -14,8 +14,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "core/args/ArgList.H"
 #include "core/dictionary/Dictionary.H"
-#include "core/dictionary/DictionaryEdit.H"
 #include "core/error/Error.H"
+#include "io/DictionaryEdit.H"
 
 #include <iostream>
 

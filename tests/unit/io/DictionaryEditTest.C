@@ -1,7 +1,7 @@
 // setEntryInFile (DictionaryEdit.H): one entry's value changes, the rest of the file stays as
 // it was; what cannot be set is an error naming the file, line and key, and changes nothing.
-#include "DictionaryTestUtil.H"
-#include "core/dictionary/DictionaryEdit.H"
+#include "core/dictionary/DictionaryTestUtil.H"
+#include "io/DictionaryEdit.H"
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 // setEntryInFile: one entry's value replaced on its own line; see DictionaryEdit.H.
-#include "core/dictionary/DictionaryEdit.H"
+#include "io/DictionaryEdit.H"
 
 #include "core/dictionary/Dictionary.H"
 #include "io/AtomicFiles.H"
