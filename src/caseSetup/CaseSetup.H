@@ -23,9 +23,10 @@ Usage
     sgf::ParticleSetup s = sgf::buildParticleSetup(dict, {caseDir, false});
     sgf::writeParticleSetup(s, caseDir, {});
 \*---------------------------------------------------------------------------*/
-#include "cloud/SphCloud.H"
 #include "core/dictionary/Dictionary.H"
+#include "core/primitives/Vec3.H"
 #include "io/CloudData.H"
+#include "io/CloudGeometry.H"
 
 #include <filesystem>
 #include <string>

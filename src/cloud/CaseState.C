@@ -1,4 +1,5 @@
 #include "cloud/CaseState.H"
+#include "cloud/SphCloud.H"
 #include "io/AtomicFiles.H"
 #include "io/FoamFile.H"
 #include "io/Hdf5CloudIO.H"

@@ -9,8 +9,10 @@ Description
     Time folders are written atomically; the one-cell constant/polyMesh that
     ParaView and foamToVTK need is kept enclosing every particle ever written.
 \*---------------------------------------------------------------------------*/
-#include "cloud/SphCloud.H"
+#include "core/primitives/Vec3.H"
 #include "core/time/Time.H"
+#include "io/CloudData.H"
+#include "io/CloudGeometry.H"
 #include "io/FoamCloudIO.H"
 
 #include <filesystem>
@@ -20,6 +22,7 @@ Description
 namespace sgf {
 
 class Hdf5CloudWriter;
+class SphCloud;
 
 struct RestartInfo {
     double value = 0;

@@ -27,6 +27,7 @@ Usage (constant/cloudProperties)
 #include "cloud/SurfaceLoads.H"
 #include "core/dictionary/Dictionary.H"
 #include "io/CloudData.H"
+#include "io/CloudGeometry.H"
 #include "particles/NeighbourList.H"
 #include "particles/ParticleFields.H"
 #include "submodels/artificialViscosity/ArtificialViscosity.H"
@@ -44,14 +45,6 @@ Usage (constant/cloudProperties)
 namespace sgf {
 
 class Periodic;
-
-/// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
-struct CloudGeometry {
-    int dim = 2;
-    double spacing = 0; ///< particle spacing dx [m]
-    std::vector<std::string> materialNames; ///< material index -> name
-    std::vector<std::string> wallNames; ///< wall id -> name
-};
 
 /// Wall-clock seconds spent per phase.
 struct PhaseTimes {
