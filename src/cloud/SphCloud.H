@@ -40,6 +40,7 @@ Usage (constant/cloudProperties)
 #include "cloud/walls/Walls.H"
 #include "core/dictionary/Dictionary.H"
 #include "io/CloudData.H"
+#include "io/CloudGeometry.H"
 #include "particles/NeighbourList.H"
 #include "particles/ParticleFields.H"
 #include "sph/PackedState.H"
@@ -55,14 +56,6 @@ Usage (constant/cloudProperties)
 #include <vector>
 
 namespace sgf {
-
-/// Geometry facts setParticles records with the clouds (uniform/lagrangian/<cloud>/cloudProperties).
-struct CloudGeometry {
-    int dim = 2;
-    double spacing = 0; ///< particle spacing dx [m]
-    std::vector<std::string> materialNames; ///< material index -> name
-    std::vector<std::string> wallNames; ///< wall id -> name
-};
 
 /// Wall-clock seconds spent per phase.
 struct PhaseTimes {
