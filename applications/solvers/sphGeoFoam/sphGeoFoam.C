@@ -15,6 +15,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "cloud/CaseState.H"
 #include "cloud/RunGuards.H"
+#include "cloud/RunReport.H"
 #include "cloud/SphCloud.H"
 #include "core/args/ArgList.H"
 #include "core/selection/Families.H"
@@ -47,13 +48,6 @@ bool listFamily(const std::string& family) {
     for (const auto& m : models) w = std::max(w, m.first.size());
     for (const auto& [name, what] : models) std::cout << name << std::string(w + 2 - name.size(), ' ') << what << '\n';
     return true;
-}
-
-std::string hms(double s) {
-    char b[32];
-    if (s < 0 || s > 1e7) return "--";
-    std::snprintf(b, sizeof b, "%dh%02dm%02ds", int(s / 3600), int(s / 60) % 60, int(s) % 60);
-    return b;
 }
 
 int run(int argc, char** argv) {
@@ -158,53 +152,14 @@ int run(int argc, char** argv) {
         const double clock = runTime.elapsedClock();
         if (clock - lastReport >= 5.0 || !runTime.running()) {
             lastReport = clock;
-            const double rate = double(f.nSoil) * steps / std::max(clock, 1e-9);
-            const double frac = (runTime.value() - t0) / std::max(runTime.endTime() - t0, 1e-30);
-            std::printf("Time = %-12s deltaT = %.3e (%s)  particles %zu  %.3g M particle-steps/s  ETA %s\n",
-                        runTime.timeName().c_str(), dt, limiter.c_str(), f.nSoil, rate * 1e-6,
-                        hms(clock * (1 - frac) / std::max(frac, 1e-9)).c_str());
-            std::fflush(stdout);
+            printProgress(runTime, t0, dt, limiter, cloud, steps);
         }
         if (Time::signalled() && !runTime.running())
             std::cout << "Signal received: wrote time " << runTime.timeName() << " and stopping" << std::endl;
     }
 
-    const double clock = runTime.elapsedClock();
-    const auto& pt = cloud.times();
-    const double total = std::max(clock, 1e-9);
-    std::printf("\nSteps %ld, particles %zu, wall clock %.2f s, %.3g M particle-steps/s (%.3g M per thread)\n", steps,
-                f.nSoil, clock, f.nSoil * double(steps) / total * 1e-6,
-                f.nSoil * double(steps) / total * 1e-6 / omp_get_max_threads());
-    std::printf("Time per phase: neighbour search %.2f s (%ld builds), interactions %.2f s, "
-                "constitutive %.2f s, integration %.2f s, other (output, function objects) %.2f s\n",
-                pt.neighbour, cloud.nNeighbourBuilds(), pt.interactions, pt.constitutive, pt.integration,
-                clock - pt.neighbour - pt.interactions - pt.constitutive - pt.integration);
-    if (cloud.nWallCorrections() > 0)
-        std::printf("Soil particles put back out of a wall: %ld times (PenetrationGuard.H)\n",
-                    cloud.nWallCorrections());
-    if (!pt.interactionThreads.empty()) {
-        // a thread that works longer than the others is waited for: imbalance, or a slower core
-        double mx = 0, sum = 0;
-        std::printf("Pair loop busy per thread:");
-        for (double b : pt.interactionThreads) {
-            std::printf(" %.2f", b);
-            mx = std::max(mx, b);
-            sum += b;
-        }
-        std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.interactionThreads.size() / mx : 100.0);
-    }
-    if (!pt.constitutiveThreads.empty()) {
-        // (every constitutive update of the run; its ranges follow its own measured times)
-        double mx = 0, sum = 0;
-        std::printf("Constitutive update busy per thread:");
-        for (double b : pt.constitutiveThreads) {
-            std::printf(" %.2f", b);
-            mx = std::max(mx, b);
-            sum += b;
-        }
-        std::printf(" s (mean/max %.0f %%)\n", mx > 0 ? 100.0 * sum / pt.constitutiveThreads.size() / mx : 100.0);
-    }
-    std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), clock);
+    printRunSummary(cloud, steps, runTime.elapsedClock());
+    std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), runTime.elapsedClock());
     return 0;
 }
 
