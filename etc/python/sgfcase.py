@@ -12,6 +12,7 @@ etc/bashrc sets, or else the project that holds the script: tutorials/<name>/val
     t, v = sgfcase.read_probe('postProcessing/tip/0/displacement')  # v: (times, probes, components)
     dx = sgfcase.entry('0/uniform/lagrangian/soil/cloudProperties', 'particleSpacing')  # 0.005
     plt = sgfcase.pyplot()                           # matplotlib.pyplot, headless (Agg)
+    sgfcase.regression('runout', 0.3612)             # 'REGRESSION runout 0.3612' with SGF_REGRESSION_VALUES=1
 """
 import os
 import re
@@ -171,6 +172,14 @@ def read_probe(path):
         else:
             vals.append([[float(x)] for x in rest.split()])
     return np.array(t), np.array(vals)
+
+
+def regression(name, value):
+    """With SGF_REGRESSION_VALUES=1 in the environment: prints the line `REGRESSION name value`, the
+    value at full precision (benchmarks/compareRegressions compares two builds by these lines);
+    otherwise nothing. name: no spaces, unique within one validation run."""
+    if os.environ.get('SGF_REGRESSION_VALUES') == '1':
+        print('REGRESSION %s %.17g' % (name, value), flush=True)
 
 
 PLOT_DEFAULTS = {'savefig.dpi': 130}   # the project's plots: the dpi of a figure saved without one

@@ -79,6 +79,8 @@ def main(cases):
         eh = 100 * (d['height'] - height_fit(a)) / height_fit(a)
         print('%-7.3f %-10d %-10.3f %-6.3f %+6.1f%% %-6.3f %-6.3f %+6.1f%% %-16d %-6.0f %s'
               % (a, d['n'], d['run'], runout_fit(a), er, d['height'], height_fit(a), eh, d['flat'], d['wall'], regime(a)))
+        for key in ('n', 'run', 'height', 'flat'):
+            sgfcase.regression('a%.3g.%s' % (a, key), d[key])
         lines.append('%.3f %d %.4f %.4f %.1f %.4f %.4f %.1f %d %.1f "%s"' % (a, d['n'], d['run'], runout_fit(a), er, d['height'], height_fit(a), eh, d['flat'], d['wall'], regime(a)))
         ok &= abs(er) <= 50 and abs(eh) <= 35
     open('validation/result.txt', 'w').write('\n'.join(lines) + '\n')

@@ -138,6 +138,9 @@ def one(method, dx):
     print('  %d periods simulated; closest pair %.2f dx (clumping below %.1f dx): %s'
           % (len(heights) // 2, spacing, CLUMP, 'none' if spacing > CLUMP else 'CLUMPING'))
     print('  wall time %.0f s' % wall)
+    for key, val in (('particles', len(sgfcase.read_cloud('.', '0')['positions'])), ('period', period),
+                     ('damping', zeta), ('closestPair', spacing)):
+        sgfcase.regression(key, val)
     with open('validation/result.txt', 'w') as f:
         f.write('%s %g %.6f %.3f %.4f %.3f %.1f\n' % (method, dx, period, err, 100 * zeta, spacing, wall))
     plt = sgfcase.pyplot()

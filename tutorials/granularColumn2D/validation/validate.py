@@ -115,6 +115,8 @@ def main():
     print('  deposit height %.4f m (initial %.3f m)' % (r['height'], H0))
     print('  undisturbed zone (epsilonP < %g): %.1f %% of the particles, top at %.4f m (initial height %.3f m),'
           ' reaching x = %.4f m along the top' % (EPS_UNDISTURBED, 100 * r['und_frac'], r['und_top'], H0, r['und_right']))
+    for key in ('n', 'front', 'toe', 'toe5', 'front_any', 'height', 'und_frac', 'und_top', 'und_right'):
+        sgfcase.regression(key, r[key])
     ref = REF['Eq. 2-23 (1.6a)']
     with open('validation/result.txt', 'w') as f:
         f.write('# dx_mm nParticles runout_m errEq223_pct errLagree_pct wall_s undisturbedFraction undisturbedTop_m'

@@ -85,6 +85,8 @@ def one(run):
     lines = ['# gammaA G/Gmax driver err_pct damping driver err_pct particles wall_s errG_plateForce_pct']
     for ga, G, Gd, eG, xi, xid, eX, n, wall, _, eW in rows:
         print('%-10.3g %-8.4f %-8.4f %+6.2f%%  %-8.4f %-8.4f %+6.2f%%  %4.0f s %+6.2f%%' % (ga, G, Gd, eG, xi, xid, eX, wall, eW))
+        for key, val in (('G/Gmax', G), ('damping', xi), ('particles', n)):
+            sgfcase.regression('sph.%s@%.3g' % (key, ga), val)
         lines.append('%.6g %.6f %.6f %.3f %.6f %.6f %.3f %d %.1f %.3f' % (ga, G, Gd, eG, xi, xid, eX, n, wall, eW))
     open('validation/sph_result.txt', 'w').write('\n'.join(lines) + '\n')
     plot(rows, run)

@@ -51,6 +51,8 @@ def main():
         gf, xf = closed_form(ga, G0, c)
         eg, ex = 100 * (g - gf) / gf, 100 * (xi - xf) / max(xf, 1e-12)
         print('%-10.3g %-8.4f %-8.4f %+6.2f%%  %-8.4f %-8.4f %+6.2f%%' % (ga, g, gf, eg, xi, xf, ex))
+        sgfcase.regression('G/Gmax@%.3g' % ga, g)
+        sgfcase.regression('damping@%.3g' % ga, xi)
         lines.append('%.6g %.6f %.6f %.3f %.6f %.6f %.3f' % (ga, g, gf, eg, xi, xf, ex))
         ok &= abs(eg) <= 2 and (abs(ex) <= 2 or abs(xi - xf) < 1e-4)
     open('validation/result.txt', 'w').write('\n'.join(lines) + '\n')

@@ -68,6 +68,8 @@ def main():
         for k, v in REF.items():
             print('    against %s %.3f m: %+.1f %%' % (k, v, errs[k]))
         print('    the study\'s SPH: %.3f m (%+.1f %% against Eq. 2-23)' % (STUDY[case], 100 * (STUDY[case] - REF['Eq. 2-23 (1.6a)']) / REF['Eq. 2-23 (1.6a)']))
+        sgfcase.regression(case + '.particles', len(x))
+        sgfcase.regression(case + '.runout', d)
         lines.append('%s %g %d %.4f %.2f %.2f %.1f' % (case, dx * 1e3, len(x), d, errs['Eq. 2-23 (1.6a)'], errs['Lagree 2011 (1.2a)'], wall(case)))
         ok &= abs(errs['Eq. 2-23 (1.6a)']) <= 35
         if case == 'threeD':

@@ -38,6 +38,9 @@ def one(name):
     print('  pressure at %.0f cm settlement %.1f kPa; (2 + pi) c = %.1f kPa: %+.1f %%' %
           (100 * S_LIMIT, qlim / 1e3, Q_PRANDTL / 1e3, err))
     print('  at the end (%.1f cm) %.1f kPa; wall time %.0f s' % (100 * s[-1], q[-1] / 1e3, wall))
+    for key, val in (('particles', len(sgfcase.read_cloud('.', '0')['positions'])), ('q5cm', qlim),
+                     ('settlementEnd', s[-1]), ('qEnd', q[-1])):
+        sgfcase.regression(key, val)
     with open('validation/result.txt', 'w') as f:
         f.write('%s %.4f %.3f %.2f\n' % (name, qlim, err, wall))
     np.savetxt('validation/curve.txt', np.c_[s, q], header='settlement[m] pressure[Pa]')

@@ -126,6 +126,9 @@ def one(name, omega):
           ' r = %.2f cm (blade radius %.2f cm)' % (100 * periph[-1], su[-1] / 1e3, su_real[-1] / 1e3, 100 * r_out,
                                                   100 * D_BLADE / 2))
     print('  wall time %.0f s' % wall)
+    for key, val in (('particles', len(x0)), ('peakSu', su[k]), ('peakAt', periph[k]), ('endSu', su[-1]),
+                     ('band80', r_out), ('drawnBladeFactor', f)):
+        sgfcase.regression(key, val)
     with open('validation/result.txt', 'w') as fo:
         fo.write('%s %g %.2f %.5f %.2f %.5f %.1f %.4f\n' % (name, omega, su[k], periph[k], su[-1], r_out, wall, f))
     np.savetxt('validation/curve.txt', np.c_[periph, su, su_real],
