@@ -5,14 +5,17 @@
 // -rho g (H - y), sigma_xx = nu/(1-nu) sigma_yy), resting on a floor between two side walls.
 // A model with particles is all three walls (three layers each); a model without particles
 // (symmetryPlane, periodic) is the left side (periodic: both sides), with ghost walls elsewhere.
-//   MomentumBalanceWithWallLoad  sum m a - M g + sum over walls of the wall load = 0 to round-off:
-//                                every force a wall puts on the soil is in its load (walls with
+//   MomentumBalanceWithWallLoad  after 0.02 s in contact, sum m a - M g + sum over walls of the
+//                                wall load = 0 to round-off: every force a wall puts on the soil
+//                                is in its load, and the walls carry the block (walls with
 //                                particles only: images carry no load)
 //   BlockStaysAtRest             over 0.05 s (about 25 wave transits of the block) the soil
-//                                stays slower than 0.3 m/s (a fall through 0.5 dx is 0.22 m/s;
-//                                the geostatic block oscillates at about 0.01 m/s), its stress
-//                                within 3 rho g H, and no soil particle leaves the box by more
-//                                than half a spacing
+//                                stays slower than 0.3 m/s (a wall that lets the block fall
+//                                through half a spacing before it holds it gives 0.22 m/s; ghost
+//                                walls keep the geostatic block at about 0.005 m/s), its stress
+//                                below rho c v + rho g H = 9.0 kPa (the elastic impact of that
+//                                fall on the block's weight; ghosts keep it at about 1.1 kPa), and
+//                                no soil particle leaves the box by more than half a spacing
 #include "RegistryContract.H"
 #include "cloud/SphCloud.H"
 
@@ -129,6 +132,10 @@ TEST_P(ContractBoundary, MomentumBalanceWithWallLoad) {
         if (!s.modelWalls) GTEST_SKIP() << "a boundary without particles carries no wall load";
         SphCloud cloud = cloudOf(s);
         cloud.computeRates();
+        std::string limiter;
+        const double dt = cloud.stableDeltaT(0.3, limiter);
+        for (double t = 0; t < 0.02; t += dt) cloud.evolve(t, dt); // in contact with the walls
+        cloud.computeRates();
         const auto& f = cloud.fields();
         Vec3 net, scale;
         for (std::size_t i = 0; i < f.nSoil; ++i) {
@@ -141,7 +148,7 @@ TEST_P(ContractBoundary, MomentumBalanceWithWallLoad) {
         const double tol = 1e-9 * (mag(scale) + 1e-30);
         EXPECT_NEAR(net.x + onWalls.x, 0.0, tol) << "net force on the soil " << net.x << ", walls " << onWalls.x;
         EXPECT_NEAR(net.y + onWalls.y, 0.0, tol) << "net force on the soil " << net.y << ", walls " << onWalls.y;
-        EXPECT_GT(onWalls.y, 0.0) << "the walls carry no weight";
+        EXPECT_LT(onWalls.y, -0.1 * rho * W * H * g) << "the walls carry no weight";
     }
 }
 
@@ -162,15 +169,17 @@ TEST_P(ContractBoundary, BlockStaysAtRest) {
                 vMax = std::max(vMax, mag(f.v[i]));
                 const SymmTensor& a = f.sigma[i];
                 sMax = std::max({sMax, std::abs(a.xx), std::abs(a.yy), std::abs(a.xy)});
-                out = std::max({out, -f.x[i].y, s.modelWalls || true ? -f.x[i].x : 0.0, f.x[i].x - W});
+                out = std::max({out, -f.x[i].y, -f.x[i].x, f.x[i].x - W});
             }
         }
         RecordProperty("vMax", std::to_string(vMax));
         std::printf("%s: over 0.05 s, |U| max %.3g m/s, |sigma| max %.3g Pa, out of the box %.3g m\n", entry.c_str(),
                     vMax, sMax, out);
         EXPECT_LT(vMax, 0.3);
-        EXPECT_LT(sMax, 3 * rho * g * H);
-        if (entry.find("periodic") == std::string::npos) EXPECT_LT(out, 0.5 * dx);
+        const double c =
+            std::sqrt(1e6 * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho); // K + 4G/3 = E(1-nu)/((1+nu)(1-2nu))
+        EXPECT_LT(sMax, rho * c * std::sqrt(g * dx) + rho * g * H);
+        if (entry.find("periodic") == std::string::npos) { EXPECT_LT(out, 0.5 * dx); }
     }
 }
 
