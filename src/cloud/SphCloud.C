@@ -1,26 +1,13 @@
 #include "cloud/SphCloud.H"
+#include "core/primitives/Stopwatch.H"
 #include "sph/CorrectionMatrix.H"
 #include "sph/MomentumSums.H"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
 namespace sgf {
-
-namespace {
-double now() {
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-struct Stopwatch {
-    explicit Stopwatch(double& a) : acc(a), t0(now()) {}
-    double& acc;
-    double t0;
-    ~Stopwatch() { acc += now() - t0; }
-};
-} // namespace
 
 SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom, const CloudData& soil,
                    const CloudData* walls)

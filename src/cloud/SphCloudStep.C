@@ -1,8 +1,8 @@
 #include "cloud/SphCloud.H"
+#include "core/primitives/Stopwatch.H"
 #include "sph/CorrectionMatrix.H"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -10,16 +10,6 @@ namespace sgf {
 
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-double now() {
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-struct Stopwatch {
-    explicit Stopwatch(double& a) : acc(a), t0(now()) {}
-    double& acc;
-    double t0;
-    ~Stopwatch() { acc += now() - t0; }
-};
 } // namespace
 
 void SphCloud::kickRange(double dt, long b, long e) {
@@ -28,10 +18,10 @@ void SphCloud::kickRange(double dt, long b, long e) {
 
 void SphCloud::updateThreadStress(int t, double dt) {
     // thread t's members of each material (its constitutive range), timed for the balance
-    const double a0 = now();
+    const double a0 = wallClock();
     for (auto& m : materials_)
         if (!m.threadMembers[t].empty()) m.model->correctStress(f_, m.threadMembers[t], dt);
-    times_.constitutiveThreads[t] += now() - a0;
+    times_.constitutiveThreads[t] += wallClock() - a0;
 }
 
 void SphCloud::sizeStressTimers() {
@@ -134,7 +124,7 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     // gathers the next step's checks) work on the thread's pair-loop range and the update (sigma
     // and the model state, from the rates) on its constitutive range: different fields, so the
     // two ranges need not agree
-    const double t0 = now();
+    const double t0 = wallClock();
     moveWalls(dtDrift);
     const bool guard = !walls_.guard().planes().empty();
     std::vector<long> threadHits(ranges().size(), 0);
@@ -143,10 +133,10 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     const double stress0 = times_.constitutiveThreads[0]; // thread 0's share splits the region between the timers
     double masterTotal = 0;
     forSoilRanges([&](int t, long b, long e) {
-        const double a0 = now();
+        const double a0 = wallClock();
         threadHits[t] += advanceRange(dtKick, dtDrift, b, e, guard, threadChecks[t]);
         updateThreadStress(t, dtKick); // (reads the rates and sigma: neither x, v nor rho)
-        if (t == 0) masterTotal = now() - a0;
+        if (t == 0) masterTotal = wallClock() - a0;
     });
     const double masterStress = times_.constitutiveThreads[0] - stress0;
     for (long h : threadHits) wallCorrections_ += h;
@@ -163,7 +153,7 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
         checks_.finite = checks_.finite && c.finite;
         checks_.moved = checks_.moved || c.moved;
     }
-    const double total = now() - t0;
+    const double total = wallClock() - t0;
     const double stress = masterTotal > 0 ? total * masterStress / masterTotal : 0.0;
     times_.constitutive += stress;
     times_.integration += total - stress;

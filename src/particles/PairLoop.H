@@ -35,6 +35,7 @@ Usage
 #include "particles/NeighbourList.H"
 #include "particles/RangeClaims.H"
 
+#include <algorithm>
 #include <omp.h>
 #include <vector>
 
@@ -47,6 +48,7 @@ struct PairRanges {
     int soilEnd; ///< [0, soilEnd): soil partners
     int wallEnd; ///< [soilEnd, wallEnd): wall particles
     int n; ///< [wallEnd, n): images
+    int thread; ///< the thread that runs the body (for per-thread scratch space)
 };
 
 /// Seconds and modelled work per thread of a pair loop (for the balance of the ranges).
@@ -71,11 +73,12 @@ void forEachCentre(const NeighbourList& nl, const std::vector<long>& ranges, con
         const double tStart = omp_get_wtime();
         double work = 0;
         // (a team smaller than asked for still covers every range)
-        claims.run(omp_get_thread_num(), omp_get_num_threads(), [&](long cb, long ce) {
+        const int me = omp_get_thread_num();
+        claims.run(me, omp_get_num_threads(), [&](long cb, long ce) {
             work += timing.cost ? timing.cost[ce] - timing.cost[cb] : static_cast<double>(ce - cb);
             for (long i = cb; i < ce; ++i) {
                 const auto& a = pos(i);
-                int nA = 0, nS = 0, nW = 0;
+                int nA = 0;
                 for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
                     const int j = cand[k];
                     const auto& b = pos(j);
@@ -85,17 +88,20 @@ void forEachCentre(const NeighbourList& nl, const std::vector<long>& ranges, con
                         const double rz = a.z - b.z;
                         r2 += rz * rz;
                     }
-                    const int in = r2 < rc2;
                     active[nA] = j;
                     activeR2[nA] = r2;
-                    nA += in;
-                    nS += in & (j < wb);
-                    nW += in & (j < we);
+                    nA += r2 < rc2;
                 }
-                body(i, PairRanges{active.data(), activeR2.data(), nS, nW, nA});
+                // the kinds' bounds in the sorted partners (almost always: none past the soil)
+                const int* first = active.data();
+                int nS = nA, nW = nA;
+                if (nA > 0 && first[nA - 1] >= wb) {
+                    nS = static_cast<int>(std::lower_bound(first, first + nA, wb) - first);
+                    nW = static_cast<int>(std::lower_bound(first + nS, first + nA, we) - first);
+                }
+                body(i, PairRanges{active.data(), activeR2.data(), nS, nW, nA, me});
             }
         });
-        const int me = omp_get_thread_num();
         if (timing.busy && me < static_cast<int>(timing.busy->size())) (*timing.busy)[me] += omp_get_wtime() - tStart;
         if (timing.work && me < static_cast<int>(timing.work->size())) (*timing.work)[me] += work;
     }

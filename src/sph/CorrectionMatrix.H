@@ -90,7 +90,7 @@ template <int D> void correctionMatrices(const ParticleFields& f, const std::vec
                                          std::vector<double>* meanWeight = nullptr, bool inverse = true) {
     const long wallBegin = static_cast<long>(f.nSoil), wallEnd = static_cast<long>(f.nSoil + f.nWall);
     const PackedParticle<D>* pk = p.data();
-    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(ranges.size()) - 1));
+    std::vector<WallBuffers> buffers(threadCount(ranges));
     forEachCentre<D>(
         nl, ranges, [pk](long j) -> const PackedParticle<D>& { return pk[j]; }, kernelF.rc2, wallBegin, wallEnd,
         [&](long i, const PairRanges& nb) {
@@ -125,13 +125,10 @@ template <int D> void correctionMatrices(const ParticleFields& f, const std::vec
                 c.rho = a.rho;
                 c.c = a.c;
                 c.needStress = false; // volumes only
-                WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
-                forEachWallContact(
-                    walls, c, nb, buf,
-                    [&](int q0, int q1, const WallPartner* w) {
-                        for (int q = q0; q < q1; ++q) add(q, w[q - q0].vol);
-                    },
-                    [](int, int, const Vec3*) {});
+                WallBuffers& buf = buffers[nb.thread];
+                gatherWallContacts(walls, c, nb, buf);
+                for (int q = nb.soilEnd; q < nb.wallEnd; ++q)
+                    if (buf.acts[q - nb.soilEnd] & WallBuffers::partner) add(q, buf.partners[q - nb.soilEnd].vol);
             }
             for (int q = nb.wallEnd; q < nb.n; ++q) add(q, pk[nb.j[q]].vol);
             if (inverse) Binv[i] = limitCorrection(inverseCorrection<D>({Bxx, Bxy, Bxz, Byy, Byz, Bzz}));

@@ -85,10 +85,10 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
     const PackedParticle<D>* pk = p.data();
     const WallContacts& walls = *in.walls;
     const long wallBegin = static_cast<long>(f.nSoil), wallEnd = static_cast<long>(f.nSoil + f.nWall);
-    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(in.ranges->size()) - 1));
+    std::vector<WallBuffers> buffers(threadCount(*in.ranges));
     forEachCentre<D>(
         *in.nl, *in.ranges, [pk](long j) -> const PackedParticle<D>& { return pk[j]; }, kernelF.rc2, wallBegin, wallEnd,
-        [&](long i, const PairRanges& nb) {
+        [&](long i, const PairRanges& nb) __attribute__((always_inline)) {
             const PackedParticle<D>& a = pk[i];
             double ax = 0, ay = 0, az = 0, drho = 0;
             double Lxx = 0, Lxy = 0, Lxz = 0, Lyx = 0, Lyy = 0, Lyz = 0, Lzx = 0, Lzy = 0, Lzz = 0;
@@ -203,26 +203,23 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 c.c = a.c;
                 c.P = Pi0;
                 if constexpr (AS) c.R = &in.R[i];
-                if constexpr (K == 2) c.Binv = &Bi;
-                WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
-                forEachWallContact(
-                    walls, c, nb, buf,
-                    [&](int q0, int q1, const WallPartner* w) {
-                        // a wall particle takes the centre's mean weight
-                        const double meanJ = AS && in.meanWeight ? in.meanWeight[i] : 0.0;
-                        for (int q = q0; q < q1; ++q) {
-                            const WallPartner& s = w[q - q0];
-                            pair(pk[nb.j[q]], nb.r2[q], s.v.x, s.v.y, s.v.z, s.rho, s.c, s.vol, s.P, s.R, s.Binv,
-                                 meanJ);
-                        }
-                    },
-                    [&](int q0, int q1, const Vec3* push) {
-                        for (int q = q0; q < q1; ++q) {
-                            ax += push[q - q0].x;
-                            ay += push[q - q0].y;
-                            az += push[q - q0].z;
-                        }
-                    });
+                if constexpr (K == 2) c.Binv = &in.Binv[i];
+                WallBuffers& buf = buffers[nb.thread];
+                gatherWallContacts(walls, c, nb, buf);
+                // a wall particle takes the centre's mean weight
+                const double meanJ = AS && in.meanWeight ? in.meanWeight[i] : 0.0;
+                for (int q = nb.soilEnd; q < nb.wallEnd; ++q) {
+                    const int k = q - nb.soilEnd;
+                    if (buf.acts[k] & WallBuffers::partner) {
+                        const WallPartner& s = buf.partners[k];
+                        pair(pk[nb.j[q]], nb.r2[q], s.v.x, s.v.y, s.v.z, s.rho, s.c, s.vol, s.P, s.R, s.Binv, meanJ);
+                    }
+                    if (buf.acts[k] & WallBuffers::push) {
+                        ax += buf.pushes[k].x;
+                        ay += buf.pushes[k].y;
+                        az += buf.pushes[k].z;
+                    }
+                }
             }
             for (int q = nb.wallEnd; q < nb.n; ++q) particle(q);
             if constexpr (K > 0) { // L B^-1: B from this loop (K == 1) or from the pass before it

@@ -10,6 +10,8 @@ Description
 #include "particles/PairLoop.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
 
+#include <algorithm>
+#include <omp.h>
 #include <vector>
 
 namespace sgf {
@@ -21,33 +23,24 @@ struct WallContacts {
     bool any() const { return !models.empty(); }
 };
 
-/// Per-thread buffers of one centre's wall partners and pushes.
+/// Per-thread buffers of one centre's wall partners and pushes, by wall candidate
+/// (k = q - soilEnd for the partner q of PairRanges).
 struct WallBuffers {
     std::vector<WallPartner> partners;
     std::vector<Vec3> pushes;
-    void reserve(std::size_t n) {
-        if (partners.size() < n) {
-            partners.resize(n);
-            pushes.resize(n);
-        }
-    }
+    std::vector<unsigned char> acts; ///< bit 1: partners[k] enters the sums; bit 2: pushes[k] pushes
+    static constexpr unsigned char partner = 1, push = 2;
 };
 
-/// For each run of one wall among nb's wall partners: onPartners(first, end, partner*) when
-/// the wall's particles enter the sums, onPushes(first, end, push*) when they push.
-template <class OnPartners, class OnPushes>
-inline void forEachWallContact(const WallContacts& walls, const ContactCentre& a, const PairRanges& nb,
-                               WallBuffers& buf, OnPartners&& onPartners, OnPushes&& onPushes) {
-    buf.reserve(static_cast<std::size_t>(nb.wallEnd - nb.soilEnd));
-    forEachWallRun(
-        nb, [&](int j) { return walls.wallOf[j]; },
-        [&](int w, int q, int e) {
-            const BoundaryModel& m = *walls.models[w];
-            if (m.partners(a, walls.particles, nb.j + q, e - q, buf.partners.data()))
-                onPartners(q, e, buf.partners.data());
-            if (m.pushes(a, walls.particles, nb.j + q, nb.r2 + q, e - q, buf.pushes.data()))
-                onPushes(q, e, buf.pushes.data());
-        });
+/// Buffers for every thread a pair loop over `ranges` may run on.
+inline std::size_t threadCount(const std::vector<long>& ranges) {
+    return static_cast<std::size_t>(std::max<int>({1, static_cast<int>(ranges.size()) - 1, omp_get_max_threads()}));
 }
+
+/// The walls' contacts with the centre a: for each wall candidate of nb (a run of one wall at a
+/// time) its partner and its push, as its boundary model gives them. A sum then goes through
+/// the wall candidates in order with the buffers (its accumulators stay its own: nothing of
+/// the sum is passed to the models).
+void gatherWallContacts(const WallContacts& walls, const ContactCentre& a, const PairRanges& nb, WallBuffers& buf);
 
 } // namespace sgf

@@ -209,7 +209,7 @@ Walls::Load Walls::load(int wallId, const Vec3& origin, const ParticleFields& f,
     const bool corrected = Binv && Binv->size() == f.size();
     const WallContacts walls = contacts(f, dMin);
     std::vector<Vec3> force(nSoil), torque(nSoil); // per soil particle, summed in order below
-    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(ranges.size()) - 1));
+    std::vector<WallBuffers> buffers(threadCount(ranges));
     const Vec3* x = f.x.data();
     forEachCentre<3>(
         nl, ranges, [x](long j) -> const Vec3& { return x[j]; }, F.rc2, wallBegin, wallEnd,
@@ -227,31 +227,22 @@ Walls::Load Walls::load(int wallId, const Vec3& origin, const ParticleFields& f,
                 fi -= onSoil;
                 ti += cross(f.x[j] - origin, -1.0 * onSoil);
             };
-            PairRanges mine = nb; // this wall's particles only
-            WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
-            forEachWallRun(
-                nb, [&](int j) { return f.material[j]; },
-                [&](int w, int q0, int q1) {
-                    if (w != wallId) return;
-                    mine.soilEnd = q0;
-                    mine.wallEnd = q1;
-                    forEachWallContact(
-                        walls, c, mine, buf,
-                        [&](int a, int b, const WallPartner* p) {
-                            for (int q = a; q < b; ++q) {
-                                const long j = nb.j[q];
-                                const Vec3 r = f.x[i] - f.x[j];
-                                const WallPartner& s = p[q - a];
-                                const double mmF = f.m[i] * f.m[j] * F(nb.r2[q]);
-                                add(q,
-                                    corrected ? mmF * (dot(c.P, dot(*c.Binv, r)) + dot(s.P, dot(s.Binv, r)))
-                                              : mmF * dot(c.P + s.P, r));
-                            }
-                        },
-                        [&](int a, int b, const Vec3* push) {
-                            for (int q = a; q < b; ++q) add(q, f.m[i] * push[q - a]);
-                        });
-                });
+            WallBuffers& buf = buffers[nb.thread];
+            gatherWallContacts(walls, c, nb, buf);
+            for (int q = nb.soilEnd; q < nb.wallEnd; ++q) {
+                const long j = nb.j[q];
+                const int k = q - nb.soilEnd;
+                if (f.material[j] != wallId) continue;
+                if (buf.acts[k] & WallBuffers::partner) {
+                    const Vec3 r = f.x[i] - f.x[j];
+                    const WallPartner& s = buf.partners[k];
+                    const double mmF = f.m[i] * f.m[j] * F(nb.r2[q]);
+                    add(q,
+                        corrected ? mmF * (dot(c.P, dot(*c.Binv, r)) + dot(s.P, dot(s.Binv, r)))
+                                  : mmF * dot(c.P + s.P, r));
+                }
+                if (buf.acts[k] & WallBuffers::push) add(q, f.m[i] * buf.pushes[k]);
+            }
             force[i] = fi;
             torque[i] = ti;
         });

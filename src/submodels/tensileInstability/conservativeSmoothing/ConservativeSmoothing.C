@@ -42,7 +42,7 @@ template <int D> void ConservativeSmoothing::smooth(const NeighbourPass& pass) {
     dv_.assign(nSoil, Vec3{});
     drho_.assign(nSoil, 0.0);
     const Vec3* x = f.x.data();
-    std::vector<WallBuffers> buffers(std::max(1, static_cast<int>(pass.ranges.size()) - 1));
+    std::vector<WallBuffers> buffers(threadCount(pass.ranges));
     forEachCentre<D>(
         pass.nl, pass.ranges, [x](long j) -> const Vec3& { return x[j]; }, W.rc2, nSoil,
         static_cast<long>(f.nSoil + f.nWall),
@@ -68,18 +68,16 @@ template <int D> void ConservativeSmoothing::smooth(const NeighbourPass& pass) {
                 c.v = f.v[i];
                 c.rho = f.rho[i];
                 c.needStress = false;
-                WallBuffers& buf = buffers[omp_get_thread_num() % buffers.size()];
-                forEachWallContact(
-                    pass.walls, c, nb, buf,
-                    [&](int q0, int q1, const WallPartner* wp) {
-                        for (int q = q0; q < q1; ++q) {
-                            const Vec3 r = f.x[i] - f.x[nb.j[q]];
-                            Vec3 e = wp[q - q0].v - f.v[i];
-                            if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
-                            dv += (wp[q - q0].vol * W(nb.r2[q])) * e;
-                        }
-                    },
-                    [](int, int, const Vec3*) {});
+                WallBuffers& buf = buffers[nb.thread];
+                gatherWallContacts(pass.walls, c, nb, buf);
+                for (int q = nb.soilEnd; q < nb.wallEnd; ++q) {
+                    const int k = q - nb.soilEnd;
+                    if (!(buf.acts[k] & WallBuffers::partner)) continue; // a push is not smoothed
+                    const Vec3 r = f.x[i] - f.x[nb.j[q]];
+                    Vec3 e = buf.partners[k].v - f.v[i];
+                    if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
+                    dv += (buf.partners[k].vol * W(nb.r2[q])) * e;
+                }
             }
             for (int q = nb.wallEnd; q < nb.n; ++q) particle(q);
             dv_[i] = alpha_ * dv;
