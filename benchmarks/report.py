@@ -41,7 +41,7 @@ for name in ['collapse2D', 'collapse3D', 'anchorColumnCollapse']:
               % (name, th, r['n'], r['nwall'], r['steps'], r['wall'], r['rate'], r['rate'] / th, eff))
 
 print('\n## What each term costs (2-D collapse, 5 000 particles, 1 000 fixed steps, 2 threads)\n')
-print('The loop that runs is compiled for the terms the case switches on (Interactions.H); the constitutive')
+print('The loop that runs is compiled for the terms the case switches on (src/sph/MomentumSums.H); the constitutive')
 print('update is the material\'s own. Cost relative to the elastic, inviscid scene:\n')
 print('| scene | M particle-steps/s | relative cost |')
 print('|---|---|---|')

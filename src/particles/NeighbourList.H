@@ -4,7 +4,7 @@ Description
     Cell-linked-list neighbour search, O(N), and a Verlet list with a skin:
     candidates within (cutoff + skin) are kept and reused until some particle
     has moved more than skin/2 since the build. Each step the pair loop
-    (cloud/Interactions.H) keeps the candidates inside the support.
+    (particles/PairLoop.H) keeps the candidates inside the support.
 
     Lists are "full" (i sees j and j sees i) and each particle's candidates are
     sorted by index, so the sums do not depend on when the list was built or on

@@ -2,7 +2,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     Smoothing-kernel family. W(r, h) with compact support kappa*h. The pair
-    loop (cloud/Interactions.H) reads F = (dW/dr)/r from a table in r^2
+    loop (sph/MomentumSums.H) reads F = (dW/dr)/r from a table in r^2
     (table(): no square root per pair), so grad_i W_ij = F (x_i - x_j).
 
 Usage (constant/cloudProperties)
