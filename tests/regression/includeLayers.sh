@@ -7,13 +7,14 @@ set -u
 cd "${SGF_SOURCE_DIR:?}/src" || exit 1
 shopt -s globstar nullglob
 
-# files | forbidden | allowed | why
+# files ; forbidden ; allowed ; why   (';' separates: the regular expressions may hold '|')
 rules=(
-    'core/**/*.[CH]|.|^core/|src/core is the bottom layer: it includes only core'
-    'caseSetup/*.H cloud/CaseState.H|^cloud/SphCloud\.H$||the case files need the geometry (io/CloudGeometry.H), not the cloud'
-    'particles/**/*.[CH]|^(submodels|sph|cloud|io|caseSetup)/||particles (fields, neighbour search, the pair-loop driver) sit on core alone'
-    'sph/**/*.[CH]|^(cloud|caseSetup|functionObjects)/||the SPH sums know particles and the models they call, not the cloud'
-    'submodels/**/*.[CH]|^(cloud|caseSetup|functionObjects)/||the models do not depend on the cloud that uses them'
+    'core/**/*.[CH];.;^core/;src/core is the bottom layer: it includes only core'
+    'caseSetup/*.H cloud/CaseState.H;^cloud/SphCloud\.H$;;the case files need the geometry (io/CloudGeometry.H), not the cloud'
+    'particles/**/*.[CH];^(submodels|sph|cloud|io|caseSetup)/;;particles (fields, neighbour search, the pair-loop driver) sit on core alone'
+    'sph/**/*.[CH];^(cloud|caseSetup|functionObjects)/;;the SPH sums know particles and the models they call, not the cloud'
+    'submodels/**/*.[CH];^(cloud|caseSetup|functionObjects)/;;the models do not depend on the cloud that uses them'
+    'seismic/**/*.[CH];.;^(core|seismic)/;records and what is computed from them stand on core alone'
 )
 
 # "file:line:path" for every #include "path" of the files, outside /* */ comments
@@ -41,7 +42,12 @@ includes() {
 fail=0
 nFiles=0
 for rule in "${rules[@]}"; do
-    IFS='|' read -r globs forbidden allowed why <<<"$rule"
+    IFS=';' read -r globs forbidden allowed why <<<"$rule"
+    for re in "$forbidden" "$allowed"; do # a pattern bash cannot read would let everything through
+        [ -z "$re" ] && continue
+        [[ x =~ $re ]]
+        [ $? -eq 2 ] && { echo "rule '$why': '$re' is not a regular expression"; fail=1; }
+    done
     files=()
     for glob in $globs; do # (unquoted: the glob expands)
         matched=($glob)
