@@ -192,10 +192,8 @@ void SphCloud::pairStressTensors(double dt) {
     std::vector<long> count(ranges().size(), 0);
     forSoilRanges([&](int t, long b, long e) {
         long k = 0;
-        for (long i = b; i < e; ++i) {
-            const double rho = geom_.dim == 3 ? pack3_[i].rho : pack2_[i].rho;
-            k += tensile_->particleStress(f_.sigma[i], rho, R_[i]);
-        }
+        for (long i = b; i < e; ++i) // (the density of the packed records)
+            k += tensile_->particleStress(f_.sigma[i], f_.rho[i] + dt * f_.drhodt[i], R_[i]);
         count[t] += k;
     });
     nTensile_ = 0;

@@ -20,7 +20,6 @@ struct WallContacts {
     std::vector<const BoundaryModel*> models; ///< by wall id
     WallParticles particles;
     const int* wallOf = nullptr; ///< wall id by particle index (ParticleFields::material)
-    bool any() const { return !models.empty(); }
 };
 
 /// Per-thread buffers of one centre's wall partners and pushes, by wall candidate

@@ -25,7 +25,6 @@ Usage
 #include "seismic/NewmarkRigidBlock.H"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -33,14 +32,6 @@ Usage
 using namespace sgf;
 
 namespace {
-
-double number(const ArgList& args, const std::string& opt) {
-    const std::string s = args.get(opt);
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0') throw InputError("newmark: -" + opt + " '" + s + "': expected a number");
-    return v;
-}
 
 std::string cm(double d) {
     char b[48];
@@ -61,18 +52,18 @@ int run(int argc, char** argv) {
     if (!args.parse(argc, argv)) return 0;
     if (!args.found("record") || !args.found("ky"))
         throw InputError("newmark: give -record FILE and -ky KY" + args.usage());
-    const double dt = args.found("dt") ? number(args, "dt") : 0.0;
+    const double dt = args.found("dt") ? args.getNumber("dt") : 0.0;
     if (args.found("dt") && !(dt > 0)) throw InputError("newmark: -dt must be positive");
     const AccelerationRecord rec = AccelerationRecord::read(args.get("record"), dt, args.get("units", "g"));
-    const double ky = number(args, "ky");
+    const double ky = args.getNumber("ky");
     if (!(ky > 0)) throw InputError("newmark: -ky " + args.get("ky") + ": expected a yield acceleration > 0 [g]");
     if (args.found("scale") && args.found("pga")) throw InputError("newmark: give -scale or -pga, not both");
     double scale = 1.0;
-    if (args.found("scale")) scale = number(args, "scale");
+    if (args.found("scale")) scale = args.getNumber("scale");
     if (args.found("pga")) {
-        const double peak = args.found("recordPga") ? number(args, "recordPga") : rec.pga();
+        const double peak = args.found("recordPga") ? args.getNumber("recordPga") : rec.pga();
         if (!(peak > 0)) throw InputError("newmark: the record's PGA is zero: nothing to scale");
-        scale = number(args, "pga") / peak;
+        scale = args.getNumber("pga") / peak;
     }
     if (!(scale > 0)) throw InputError("newmark: the scale must be positive (-direction inverse reverses the record)");
     const std::string dir = args.get("direction", "both");

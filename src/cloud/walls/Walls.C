@@ -214,7 +214,9 @@ Walls::Load Walls::load(int wallId, const Vec3& origin, const ParticleFields& f,
     forEachCentre<3>(
         nl, ranges, [x](long j) -> const Vec3& { return x[j]; }, F.rc2, wallBegin, wallEnd,
         [&](long i, const PairRanges& nb) {
-            if (nb.wallEnd == nb.soilEnd) return;
+            bool mine = false; // (only this wall's neighbours count)
+            for (int q = nb.soilEnd; q < nb.wallEnd && !mine; ++q) mine = f.material[nb.j[q]] == wallId;
+            if (!mine) return;
             ContactCentre c;
             c.x = f.x[i];
             c.v = f.v[i];

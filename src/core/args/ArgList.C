@@ -2,6 +2,7 @@
 #include "core/error/Error.H"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -57,6 +58,15 @@ bool ArgList::parse(int argc, char** argv) {
 std::string ArgList::get(const std::string& opt, const std::string& deflt) const {
     auto it = values_.find(opt);
     return it == values_.end() ? deflt : it->second;
+}
+
+double ArgList::getNumber(const std::string& opt) const {
+    const std::string s = get(opt);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(v))
+        throw InputError(app_ + ": -" + opt + " '" + s + "': expected a number" + usage());
+    return v;
 }
 
 void ArgList::printBanner() const {

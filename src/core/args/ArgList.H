@@ -24,6 +24,8 @@ public:
     bool parse(int argc, char** argv);
     bool found(const std::string& opt) const { return values_.count(opt) != 0; }
     std::string get(const std::string& opt, const std::string& deflt = "") const;
+    /// The number given to -opt; an InputError naming the option when it is none.
+    double getNumber(const std::string& opt) const;
     const std::filesystem::path& caseDir() const { return case_; }
     const std::string& application() const { return app_; }
     std::string usage() const;

@@ -67,8 +67,6 @@ class GhostParticles : public BoundaryModel {
 public:
     GhostParticles(const Dictionary& d, const std::string& name, double dx);
     bool hasParticles() const override { return true; }
-    bool noSlip() const { return noSlip_; }
-    double betaMax() const { return betaMax_; }
     /// A warning for noSlip ghosts with betaMax below 1.5 (Description: Stability).
     std::vector<std::string> notes() const override;
     bool partners(const ContactCentre& a, const WallParticles& w, const int* j, int n, WallPartner* out) const override;

@@ -32,10 +32,6 @@ public:
     bool hasParticles() const override { return true; }
     bool pushes(const ContactCentre& a, const WallParticles& w, const int* j, const double* r2, int n,
                 Vec3* out) const override;
-    double D() const { return D_; }
-    double r0() const { return r0_; }
-    int p1() const { return p1_; }
-    int p2() const { return p2_; }
 
     /// Acceleration of the soil particle at offset r (soil - wall), |r| = rm.
     static Vec3 force(const Vec3& r, double rm, double D, double r0, int p1, int p2) {

@@ -52,8 +52,6 @@ public:
     }
     bool removesMeanWeight() const override { return removeMeanField_; }
     double epsilon() const { return epsilon_; }
-    double exponent() const { return n_; }
-    bool removeMeanField() const { return removeMeanField_; }
 
     /// R for a stress sigma at density rho; false (and R = 0) when no principal stress is tensile.
     static bool tensor(const SymmTensor& sigma, double rho, double epsilon, SymmTensor& R);
