@@ -16,6 +16,7 @@
 //                                below rho c v + rho g H = 9.0 kPa (the elastic impact of that
 //                                fall on the block's weight; ghosts keep it at about 1.1 kPa), and
 //                                no soil particle leaves the box by more than half a spacing
+#include "LatticeCloud.H"
 #include "RegistryContract.H"
 #include "cloud/SphCloud.H"
 
@@ -54,26 +55,14 @@ Scene scene(const std::string& entry) {
     Scene s;
     s.modelWalls = hasParticles(entry);
     const bool periodic = entry.find("periodic") != std::string::npos;
-    s.geom.dim = 2;
-    s.geom.spacing = dx;
-    s.geom.materialNames = {"solid"};
-    s.soil.name = "soil";
-    std::vector<double> m, r;
-    std::vector<long> mat, id;
+    const Lattice block = lattice2D(nx, ny, dx, rho, [](const Vec3&) { return Vec3{}; });
+    s.geom = block.geom;
+    s.soil = block.soil;
     std::vector<SymmTensor> sigma;
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-            const Vec3 x{(i + 0.5) * dx, (j + 0.5) * dx, 0};
-            s.soil.positions.push_back(x);
-            m.push_back(rho * dx * dx);
-            r.push_back(rho);
-            mat.push_back(0);
-            id.push_back(static_cast<long>(id.size()));
-            const double syy = -rho * g * (H - x.y);
-            sigma.push_back({nu / (1 - nu) * syy, 0, 0, syy, 0, nu / (1 - nu) * syy});
-        }
-    s.soil.scalarFields = {{"mass", m}, {"rho", r}};
-    s.soil.labelFields = {{"material", mat}, {"origId", id}};
+    for (const Vec3& x : s.soil.positions) {
+        const double syy = -rho * g * (H - x.y);
+        sigma.push_back({nu / (1 - nu) * syy, 0, 0, syy, 0, nu / (1 - nu) * syy});
+    }
     s.soil.symmTensorFields = {{"sigma", sigma}};
     // walls: floor (overhanging the box by 4 dx), left and right, three layers each
     std::vector<long> wid;
