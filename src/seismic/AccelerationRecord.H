@@ -18,6 +18,7 @@ Description
 Usage
     AccelerationRecord r = AccelerationRecord::read("TAK-090.csv");          // step from the times
     AccelerationRecord k = AccelerationRecord::read("RSN1114_KOBE_H1.txt", 0.01);  // one value a line
+    AccelerationRecord p = AccelerationRecord::readProbe("postProcessing/gauges/0/acceleration", 1);
 \*---------------------------------------------------------------------------*/
 #include <filesystem>
 #include <string>
@@ -35,6 +36,12 @@ struct AccelerationRecord {
     /// Read `file`; `dt` (> 0) is required for one value per line, and checked against a time
     /// column or an AT2 header if given. `units`: "g" or "SI".
     static AccelerationRecord read(const std::filesystem::path& file, double dt = 0, const std::string& units = "g");
+    /// Column `column` (1: the first number after the time; a vector probe's components are
+    /// counted one by one: probe 0's x y z are 1 2 3, probe 1's 4 5 6) of an OpenFOAM probe file
+    /// (particleProbes, probeHistories). A time column that is not uniform is resampled linearly
+    /// at the step `dt`, or at the mean step if dt is 0. `units`: "SI" (the solver's) or "g".
+    static AccelerationRecord readProbe(const std::filesystem::path& file, int column, double dt = 0,
+                                        const std::string& units = "SI");
     /// Largest |a| [g].
     double pga() const;
 };

@@ -1,4 +1,5 @@
 #include "seismic/IntensityMeasures.H"
+#include "seismic/FourierSpectrum.H"
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,8 @@ IntensityMeasures intensityMeasures(const AccelerationRecord& r) {
     m.pga = r.pga();
     m.pgv = peak(v);
     m.pgd = peak(d);
+    m.vEnd = v.empty() ? 0.0 : v.back();
+    m.dEnd = d.empty() ? 0.0 : d.back();
     // Arias intensity and its build-up (Husid)
     std::vector<double> husid = integrateTrapezoidal(a2, r.dt);
     const double scale = M_PI / (2.0 * standardGravity);
@@ -51,23 +54,11 @@ IntensityMeasures intensityMeasures(const AccelerationRecord& r) {
         m.d595 = m.t95 - m.t5;
     }
     // mean period from the Fourier amplitudes at f_i = i / (N dt) in [0.25, 20] Hz
-    const double T = static_cast<double>(n) * r.dt;
+    const FourierSpectrum fas = fourierSpectrum(a, r.dt);
     double num = 0, den = 0;
-    for (std::size_t i = 1; i <= n / 2; ++i) {
-        const double f = static_cast<double>(i) / T;
+    for (std::size_t i = 1; i < fas.frequency.size(); ++i) {
+        const double f = fas.frequency[i], C2 = fas.amplitude[i] * fas.amplitude[i];
         if (f < 0.25 || f > 20.0) continue;
-        // the DFT coefficient by a rotating phasor (one complex multiplication a sample)
-        const double w = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
-        const double cw = std::cos(w), sw = std::sin(w);
-        double re = 0, im = 0, c = 1, s = 0;
-        for (std::size_t k = 0; k < n; ++k) {
-            re += a[k] * c;
-            im -= a[k] * s;
-            const double c1 = c * cw - s * sw;
-            s = s * cw + c * sw;
-            c = c1;
-        }
-        const double C2 = re * re + im * im;
         num += C2 / f;
         den += C2;
     }

@@ -20,11 +20,11 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "core/args/ArgList.H"
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 #include "io/AtomicFiles.H"
 #include "seismic/AccelerationRecord.H"
 #include "seismic/NewmarkRigidBlock.H"
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -32,12 +32,6 @@ Usage
 using namespace sgf;
 
 namespace {
-
-std::string cm(double d) {
-    char b[48];
-    std::snprintf(b, sizeof b, "%.9g", d);
-    return b;
-}
 
 int run(int argc, char** argv) {
     ArgList args("newmark", "Rigid-block (Newmark) sliding displacement of an acceleration record, as SLAMMER 1.1.",
@@ -81,7 +75,7 @@ int run(int argc, char** argv) {
     out << '\n';
     for (std::size_t k = 0; k < rec.a.size(); ++k) {
         out << (k * rec.dt);
-        for (const auto& [name, r] : results) out << ' ' << cm(r.history[k]);
+        for (const auto& [name, r] : results) out << ' ' << formatNumber(r.history[k], 9);
         out << '\n';
     }
     const std::filesystem::path file = std::filesystem::path("postProcessing") / "newmark" / (rec.name + ".dat");
@@ -90,7 +84,8 @@ int run(int argc, char** argv) {
     std::cout << "Wrote " << file.string() << "\n";
     std::string line = "rigid block:";
     for (std::size_t k = 0; k < results.size(); ++k)
-        line += std::string(k ? "," : "") + " " + results[k].first + " " + cm(results[k].second.displacement) + " cm";
+        line += std::string(k ? "," : "") + " " + results[k].first + " " +
+            formatNumber(results[k].second.displacement, 9) + " cm";
     std::cout << line << std::endl;
     return 0;
 }
