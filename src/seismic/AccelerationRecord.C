@@ -1,5 +1,6 @@
 #include "seismic/AccelerationRecord.H"
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 
 #include <algorithm>
 #include <cmath>
@@ -65,11 +66,12 @@ AccelerationRecord AccelerationRecord::read(const std::filesystem::path& file, d
                 throw InputError(where + std::to_string(k + 1) + ": an AT2 header without a positive DT ('" + lines[k] +
                                  "'); expected e.g. 'NPTS=  4200, DT=   .0100 SEC'");
             if (dt > 0 && std::abs(dt - headerDt) > 1e-9 * headerDt)
-                throw InputError(where + std::to_string(k + 1) + ": the header's DT " + std::to_string(headerDt) +
-                                 " differs from -dt " + std::to_string(dt));
+                throw InputError(where + std::to_string(k + 1) + ": the header's DT " + formatNumber(headerDt) +
+                                 " differs from -dt " + formatNumber(dt));
             r.dt = headerDt;
         }
     std::vector<double> times;
+    std::vector<std::size_t> timeLines; // the file line of each time
     int columns = -1;
     for (std::size_t k = first; k < lines.size(); ++k) {
         const std::string& l = lines[k];
@@ -87,22 +89,22 @@ AccelerationRecord AccelerationRecord::read(const std::filesystem::path& file, d
         if (static_cast<int>(nums.size()) != columns || columns < 1 || columns > 2)
             throw InputError(where + std::to_string(k + 1) + ": " + std::to_string(nums.size()) + " values; expected " +
                              (columns == 2 ? "2 (time and acceleration)" : "1 or 2") + " on every line");
-        if (columns == 2) times.push_back(nums[0]);
+        if (columns == 2) times.push_back(nums[0]), timeLines.push_back(k + 1);
         r.a.push_back(nums.back());
     }
     if (r.a.empty()) throw InputError(where + " no acceleration samples");
     if (columns == 2) {
         if (times.size() < 2) throw InputError(where + " one sample: the time column gives no step");
         const double step = times[1] - times[0];
-        if (!(step > 0)) throw InputError(where + " the times must rise");
+        if (!(step > 0)) throw InputError(where + std::to_string(timeLines[1]) + ": the times must rise");
         for (std::size_t k = 1; k < times.size(); ++k)
             if (std::abs(times[k] - times[k - 1] - step) > 1e-6 * step)
-                throw InputError(where + " the time column is not uniform at sample " + std::to_string(k + 1) +
-                                 " (step " + std::to_string(times[k] - times[k - 1]) + " s, the first " +
-                                 std::to_string(step) + " s)");
+                throw InputError(where + std::to_string(timeLines[k]) + ": the time column is not uniform at sample " +
+                                 std::to_string(k + 1) + " (step " + formatNumber(times[k] - times[k - 1]) +
+                                 " s, the first " + formatNumber(step) + " s)");
         if (dt > 0 && std::abs(dt - step) > 1e-6 * step)
-            throw InputError(where + " the time column's step " + std::to_string(step) + " s differs from -dt " +
-                             std::to_string(dt));
+            throw InputError(where + " the time column's step " + formatNumber(step) + " s differs from -dt " +
+                             formatNumber(dt));
         r.dt = step;
     } else if (!at2) {
         if (!(dt > 0)) throw InputError(where + " one value per line: give the step (-dt, s)");

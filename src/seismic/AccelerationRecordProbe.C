@@ -1,4 +1,5 @@
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 #include "seismic/AccelerationRecord.H"
 
 #include <algorithm>
@@ -47,8 +48,7 @@ AccelerationRecord AccelerationRecord::readProbe(const std::filesystem::path& fi
             throw InputError(where + "column " + std::to_string(column) + " asked for, the line has " +
                              std::to_string(nums.size() - 1) + " after the time");
         if (!t.empty() && !(nums[0] > t.back()))
-            throw InputError(where + "time " + std::to_string(nums[0]) + " does not follow " +
-                             std::to_string(t.back()));
+            throw InputError(where + "time " + formatNumber(nums[0]) + " does not follow " + formatNumber(t.back()));
         t.push_back(nums[0]);
         v.push_back(nums[static_cast<std::size_t>(column)]);
     }

@@ -1,5 +1,6 @@
 #include "seismic/Butterworth.H"
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 
 #include <algorithm>
 #include <cmath>
@@ -55,9 +56,9 @@ std::vector<Biquad> butterworth(FilterBand band, int order, double cornerHz, dou
     if (!(dt > 0)) throw InputError(std::string("Butterworth ") + name + ": the sample step must be > 0");
     const double nyquist = 0.5 / dt;
     if (!(cornerHz > 0) || !(cornerHz < nyquist))
-        throw InputError(std::string("Butterworth ") + name + ": corner " + std::to_string(cornerHz) +
-                         " Hz: expected 0 < corner < " + std::to_string(nyquist) +
-                         " Hz, the Nyquist frequency of a record sampled every " + std::to_string(dt) + " s");
+        throw InputError(std::string("Butterworth ") + name + ": corner " + formatNumber(cornerHz) +
+                         " Hz: expected 0 < corner < " + formatNumber(nyquist) +
+                         " Hz, the Nyquist frequency of a record sampled every " + formatNumber(dt) + " s");
     const double wa = 2.0 / dt * std::tan(M_PI * cornerHz * dt);
     const double zeroAt = band == FilterBand::lowpass ? -1.0 : 1.0; // the digital zeros
     std::vector<Biquad> sections;

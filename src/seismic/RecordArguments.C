@@ -9,7 +9,8 @@ std::vector<ArgList::Option> withRecordOptions(std::vector<ArgList::Option> own,
     std::vector<ArgList::Option> o = {
         {"record", "file", "the acceleration record (one value a line, time and value, pySLAMMER CSV, .AT2)"},
         {"dt", "s", "the step of a record of one value per line (of a probe: resample at it)"},
-        {"units", "g|SI", "the record's units (default g; of a probe SI)"}};
+        {"units", "g|SI", "the record's units (default g; of a probe SI)"},
+        {"name", "word", "the result files' name (default: the record's file name without extension)"}};
     if (probes) {
         o.push_back({"probe", "file", "a probe history (particleProbes, probeHistories) instead of -record"});
         o.push_back({"column", "N", "the probe file's number to read after the time (1: the first)"});
@@ -31,6 +32,7 @@ AccelerationRecord recordFromArguments(const ArgList& args) {
     const std::string app = args.application();
     const double dt = args.found("dt") ? args.getNumber("dt") : 0.0;
     if (args.found("dt") && !(dt > 0)) throw InputError(app + ": -dt " + args.get("dt") + ": expected a step > 0 [s]");
+    AccelerationRecord r;
     if (args.found("probe")) {
         if (args.found("record")) throw InputError(app + ": give -record or -probe, not both");
         if (!args.found("column"))
@@ -38,10 +40,15 @@ AccelerationRecord recordFromArguments(const ArgList& args) {
         const double c = args.getNumber("column");
         if (!(c >= 1) || c != std::floor(c))
             throw InputError(app + ": -column " + args.get("column") + ": expected a whole number >= 1");
-        return AccelerationRecord::readProbe(args.get("probe"), static_cast<int>(c), dt, args.get("units", "SI"));
+        r = AccelerationRecord::readProbe(args.get("probe"), static_cast<int>(c), dt, args.get("units", "SI"));
+    } else {
+        if (!args.found("record")) throw InputError(app + ": give -record FILE" + args.usage());
+        r = AccelerationRecord::read(args.get("record"), dt, args.get("units", "g"));
     }
-    if (!args.found("record")) throw InputError(app + ": give -record FILE" + args.usage());
-    return AccelerationRecord::read(args.get("record"), dt, args.get("units", "g"));
+    r.name = args.get("name", r.name);
+    if (r.name.empty() || r.name.find('/') != std::string::npos)
+        throw InputError(app + ": -name '" + r.name + "': expected a file name without '/'");
+    return r;
 }
 
 RecordProcessing processingFromArguments(const ArgList& args) {

@@ -4,7 +4,7 @@ Description
     The command-line options the seismic utilities (motionInfo,
     responseSpectrum, newmark) share: which record and how to read it, and
     how to process it (seismic/RecordProcessing.H).
-        -record FILE  -dt DT  -units g|SI
+        -record FILE  -dt DT  -units g|SI  -name NAME (of the result files)
         -probe FILE -column N            (instead of -record: a probe history)
         -baseline ORDER  -baselineFit acceleration|velocity|displacement
         -taper S  -highpass HZ  -lowpass HZ  -filterOrder N  -causal highpass|lowpass|both

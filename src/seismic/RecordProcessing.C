@@ -1,5 +1,6 @@
 #include "seismic/RecordProcessing.H"
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 #include "seismic/Butterworth.H"
 #include "seismic/IntensityMeasures.H"
 
@@ -50,8 +51,8 @@ std::vector<double> baselineCorrect(const std::vector<double>& a, double dt, int
     const int k = static_cast<int>(fit);
     if (order < k || order > 10)
         throw InputError(std::string("baseline correction: order ") + std::to_string(order) + " fitted to the " +
-                         fitName(fit) + ": expected " + std::to_string(k) + " to 10 (a lower order has no " +
-                         std::to_string(k) + "th derivative)");
+                         fitName(fit) + ": expected " + std::to_string(k) + " to 10 (the fit is differentiated " +
+                         std::to_string(k) + " times: a lower order leaves nothing)");
     const std::size_t n = a.size();
     if (n < static_cast<std::size_t>(order) + 2)
         throw InputError("baseline correction: " + std::to_string(n) + " samples are too few for order " +
@@ -110,8 +111,8 @@ std::vector<double> baselineCorrect(const std::vector<double>& a, double dt, int
 std::vector<double> cosineTaper(const std::vector<double>& a, double dt, double start, double end) {
     const double T = static_cast<double>(a.size() > 0 ? a.size() - 1 : 0) * dt;
     if (start < 0 || end < 0 || start + end > T)
-        throw InputError("cosine taper: ramps of " + std::to_string(start) + " s and " + std::to_string(end) +
-                         " s: expected lengths >= 0 that together fit in the record's " + std::to_string(T) + " s");
+        throw InputError("cosine taper: ramps of " + formatNumber(start) + " s and " + formatNumber(end) +
+                         " s: expected lengths >= 0 that together fit in the record's " + formatNumber(T) + " s");
     std::vector<double> out = a;
     for (std::size_t i = 0; i < a.size(); ++i) {
         const double t = static_cast<double>(i) * dt, fromEnd = T - t;

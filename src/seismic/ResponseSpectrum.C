@@ -1,5 +1,6 @@
 #include "seismic/ResponseSpectrum.H"
 #include "core/error/Error.H"
+#include "core/primitives/FormatNumber.H"
 
 #include <cmath>
 
@@ -8,11 +9,11 @@ namespace sgf {
 std::vector<SpectralOrdinate> responseSpectrum(const AccelerationRecord& r, const std::vector<double>& periods,
                                                double zeta) {
     if (!(zeta >= 0 && zeta < 1))
-        throw InputError("response spectrum: damping " + std::to_string(zeta) + " outside [0, 1) (5 % is 0.05)");
+        throw InputError("response spectrum: damping " + formatNumber(zeta) + " outside [0, 1) (5 % is 0.05)");
     const double dt = r.dt, g = standardGravity;
     std::vector<SpectralOrdinate> out;
     for (double T : periods) {
-        if (!(T > 0)) throw InputError("response spectrum: period " + std::to_string(T) + " must be > 0");
+        if (!(T > 0)) throw InputError("response spectrum: period " + formatNumber(T) + " must be > 0");
         // Nigam & Jennings (1969): x_k+1 = A11 x_k + A12 v_k + B11 a_k + B12 a_k+1, likewise v
         const double w = 2 * M_PI / T, root = std::sqrt(1 - zeta * zeta), wd = w * root, q = zeta / root;
         const double e = std::exp(-zeta * w * dt), s = std::sin(wd * dt), c = std::cos(wd * dt);

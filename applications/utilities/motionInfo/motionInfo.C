@@ -85,7 +85,7 @@ int run(int argc, char** argv) {
     std::cout << "Wrote " << dat.string() << " and " << measures.string() << "\n";
     if (!args.found("noPlot")) {
         TablePlot plot;
-        plot.title = rec.name + (processing.any() ? " (processed)" : "");
+        plot.title = rec.name;
         std::cout << plotTableReport(dat, png, plot) << "\n";
     }
     std::cout << "End" << std::endl;

@@ -6,23 +6,25 @@ Description
     Newmark's rigid sliding block for an acceleration record, as SLAMMER 1.1
     computes it (src/seismic/NewmarkRigidBlock.H): the permanent displacement
     of a block of yield acceleration ky, sliding one way, for the record
-    ("normal") and the record times -1 ("inverse"). The record may be scaled
+    ("normal") and the record times -1 ("inverse"). The record may be
+    processed first as motionInfo processes it (none by default), and scaled
     by a factor or to a target PGA; SLAMMER scales by the record's database
     PGA (give it as -recordPga), not by the sampled peak.
-    Writes the displacement histories to postProcessing/newmark/<record>.dat
+    Writes the displacement histories to
+    postProcessing/newmark/<record>_ky<KY>.dat
     (time, then the displacement of each direction, cm) and ends its output
     with one line
         rigid block: normal D1 cm, inverse D2 cm
 
 Usage
     newmark -record FILE -ky KY [-dt DT] [-units g|SI] [-scale S | -pga P [-recordPga Q]]
-            [-direction normal|inverse|both]
+            [-direction normal|inverse|both] [processing options as motionInfo's]
 \*---------------------------------------------------------------------------*/
 #include "core/args/ArgList.H"
 #include "core/error/Error.H"
 #include "core/primitives/FormatNumber.H"
 #include "io/AtomicFiles.H"
-#include "seismic/AccelerationRecord.H"
+#include "seismic/RecordArguments.H"
 #include "seismic/NewmarkRigidBlock.H"
 
 #include <filesystem>
@@ -35,20 +37,17 @@ namespace {
 
 int run(int argc, char** argv) {
     ArgList args("newmark", "Rigid-block (Newmark) sliding displacement of an acceleration record, as SLAMMER 1.1.",
-                 {{"record", "file", "the acceleration record (one value a line, time and value, pySLAMMER CSV, .AT2)"},
-                  {"dt", "s", "the step of a record of one value per line"},
-                  {"units", "g|SI", "the record's units (default g)"},
-                  {"ky", "g", "the yield acceleration"},
-                  {"scale", "factor", "multiply the record by this"},
-                  {"pga", "g", "scale the record to this peak acceleration"},
-                  {"recordPga", "g", "the record's own PGA for -pga (default: its sampled peak)"},
-                  {"direction", "normal|inverse|both", "which way the block slides (default both)"}});
+                 withRecordOptions({{"ky", "g", "the yield acceleration"},
+                                    {"scale", "factor", "multiply the record by this"},
+                                    {"pga", "g", "scale the record to this peak acceleration"},
+                                    {"recordPga", "g", "the record's own PGA for -pga (default: its sampled peak)"},
+                                    {"direction", "normal|inverse|both", "which way the block slides (default both)"}},
+                                   false, true));
     if (!args.parse(argc, argv)) return 0;
     if (!args.found("record") || !args.found("ky"))
         throw InputError("newmark: give -record FILE and -ky KY" + args.usage());
-    const double dt = args.found("dt") ? args.getNumber("dt") : 0.0;
-    if (args.found("dt") && !(dt > 0)) throw InputError("newmark: -dt must be positive");
-    const AccelerationRecord rec = AccelerationRecord::read(args.get("record"), dt, args.get("units", "g"));
+    const RecordProcessing processing = processingFromArguments(args);
+    const AccelerationRecord rec = processRecord(recordFromArguments(args), processing);
     const double ky = args.getNumber("ky");
     if (!(ky > 0)) throw InputError("newmark: -ky " + args.get("ky") + ": expected a yield acceleration > 0 [g]");
     if (args.found("scale") && args.found("pga")) throw InputError("newmark: give -scale or -pga, not both");
@@ -67,7 +66,7 @@ int run(int argc, char** argv) {
     if (dir != "inverse") results.push_back({"normal", newmarkRigidBlock(rec.a, rec.dt, ky, scale)});
     if (dir != "normal") results.push_back({"inverse", newmarkRigidBlock(rec.a, rec.dt, ky, -scale)});
     std::cout << "Record " << rec.name << ": " << rec.a.size() << " samples, dt " << rec.dt << " s, PGA " << rec.pga()
-              << " g, scaled by " << scale << "; ky " << ky << " g\n";
+              << " g, scaled by " << scale << "; ky " << ky << " g\nProcessing: " << processing.describe() << "\n";
 
     std::ostringstream out;
     out << "# newmark rigid block: record " << rec.name << ", ky " << ky << " g, scale " << scale << "\n# time [s]";
@@ -78,7 +77,8 @@ int run(int argc, char** argv) {
         for (const auto& [name, r] : results) out << ' ' << formatNumber(r.history[k], 9);
         out << '\n';
     }
-    const std::filesystem::path file = std::filesystem::path("postProcessing") / "newmark" / (rec.name + ".dat");
+    const std::filesystem::path file =
+        std::filesystem::path("postProcessing") / "newmark" / (rec.name + "_ky" + formatNumber(ky, 6) + ".dat");
     std::filesystem::create_directories(file.parent_path());
     writeFileAtomic(file, out.str());
     std::cout << "Wrote " << file.string() << "\n";
