@@ -161,6 +161,8 @@ public:
     WallLoad wallLoad(int wallId, const Vec3& origin) const;
     /// Wall id of a wall name, or -1.
     int wallIndex(const std::string& wallName) const;
+    /// The prescribed motion of wall `wallId` (WallMotion.H).
+    const WallMotion& wallMotion(int wallId) const { return walls_.model(wallId).motion(); }
     /// Strain energy density integral sum_i (m_i/rho_i) sigma:eps_e/2 (linear-elastic estimate).
     double elasticEnergy() const;
     const Vec3& gravity() const { return gravity_; }

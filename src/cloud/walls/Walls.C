@@ -76,8 +76,10 @@ int Walls::index(const std::string& name) const {
 
 std::vector<std::string> Walls::notes() const {
     std::vector<std::string> all;
-    for (const auto& w : models_)
+    for (const auto& w : models_) {
+        if (const RecordMotion* r = w->motion().record()) all.push_back("wall " + w->name() + ": " + r->describe());
         for (auto& line : w->notes()) all.push_back(std::move(line));
+    }
     return all;
 }
 
@@ -153,8 +155,13 @@ bool Walls::move(double dt, ParticleFields& f, const NeighbourList& nl) {
     const double lim2 = nl.rebuildDistance2();
     movedFar_ = false; // (a wall that does not move keeps the answer of the last check)
     bool anyMoving = false;
-    for (std::size_t w = 0; w < models_.size(); ++w)
-        anyMoving = anyMoving || !atRest_[w] || models_[w]->motion().rotates() || mag2(velocity_[w]) > 0;
+    std::vector<Vec3> shift(models_.size()); // each wall's translation over dt
+    for (std::size_t w = 0; w < models_.size(); ++w) {
+        const WallMotion& mo = models_[w]->motion();
+        shift[w] = mo.translation(clock_, dt, velocity_[w]);
+        anyMoving = anyMoving || !atRest_[w] || mo.rotates() || mag2(velocity_[w]) > 0 || mag2(shift[w]) > 0;
+    }
+    clock_ += dt;
     for (std::size_t k = 0; anyMoving && k < f.nWall; ++k) {
         const std::size_t i = f.nSoil + k;
         const int w = f.material[i];
@@ -162,18 +169,18 @@ bool Walls::move(double dt, ParticleFields& f, const NeighbourList& nl) {
         if (mo.rotates()) { // rigid rotation about the axis through the origin by |omega| dt (Rodrigues)
             const Vec3 r = f.x[i] - mo.rotationOrigin();
             const Vec3 r1 = rotate(r, omega_[w], dt);
-            f.x[i] = mo.rotationOrigin() + r1 + dt * velocity_[w];
+            f.x[i] = mo.rotationOrigin() + r1 + shift[w];
             f.v[i] = velocity_[w] + cross(omega_[w], r1);
             normal_[k] = rotate(normal_[k], omega_[w], dt);
         } else {
-            f.x[i] += dt * velocity_[w];
+            f.x[i] += shift[w];
             f.v[i] = velocity_[w];
         }
         if (i < xBuild.size() && mag2(f.x[i] - xBuild[i]) > lim2) movedFar_ = true;
     }
     for (std::size_t w = 0; w < models_.size(); ++w) {
-        if (mag2(velocity_[w]) > 0) guard_.translate(static_cast<int>(w), dt * velocity_[w]);
-        atRest_[w] = !models_[w]->motion().rotates() && !(mag2(velocity_[w]) > 0);
+        if (mag2(shift[w]) > 0) guard_.translate(static_cast<int>(w), shift[w]);
+        atRest_[w] = !models_[w]->motion().rotates() && !(mag2(velocity_[w]) > 0) && !models_[w]->motion().record();
     }
     return anyMoving;
 }

@@ -45,6 +45,11 @@ public:
     /// The velocities of the coming step from the walls' motions (t: the step's middle);
     /// true when a wall particle's velocity changed.
     bool setTime(double t, ParticleFields& f);
+    /// The time at the step's start: a wall driven by a record moves by its displacement from
+    /// here, over the moves of the step (their dt add up).
+    void startStep(double t) { clock_ = t; }
+    /// The model of wall `wallId` (its motion: record(), velocityAt ...).
+    const BoundaryModel& model(int wallId) const { return *models_[static_cast<std::size_t>(wallId)]; }
     /// Move the wall particles over dt; true when one moved. `movedFar` says whether one moved past
     /// half the skin since the last neighbour build.
     bool move(double dt, ParticleFields& f, const NeighbourList& nl);
@@ -76,6 +81,7 @@ public:
 
 private:
     void rebuildGuard(const ParticleFields& f);
+    double clock_ = 0; ///< time of the walls' positions (startStep, then each move)
     std::vector<std::unique_ptr<BoundaryModel>> models_; ///< by wall id
     std::vector<std::string> names_;
     std::vector<char> removed_;

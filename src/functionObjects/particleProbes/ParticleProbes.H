@@ -24,7 +24,8 @@ Usage
         fields          (displacement U);   // U displacement acceleration sigma rho epsilonP,
                                             // or any per-particle model state
         probeLocations  ((0.1 1.0 0));
-        executeInterval 1;
+        relativeTo      base;               // optional: U, displacement, acceleration relative to
+        executeInterval 1;                  // the prescribed motion of wall `base`
     }
     -> postProcessing/top/<startTime>/displacement, .../U:
        # Probe 0 (x y z)  # particle origId
@@ -36,6 +37,10 @@ Usage
     | fields         | fields to record                               | -       |
     | probeLocations | points; the nearest soil particle is followed | -       |
     | maxDistance    | farthest a location may be from it [m]        | 3 dx    |
+    | relativeTo     | a wall: U, displacement and acceleration less its prescribed motion (WallMotion.H; the displacement since time 0) | none |
+
+    Filtered accelerations: give the probe file to responseSpectrum or motionInfo (-probe FILE
+    -column N -lowpass HZ ...), which filter it after the run, zero phase.
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
@@ -51,7 +56,7 @@ public:
     ParticleProbes(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
         auto keys = commonKeywords();
-        keys.insert(keys.end(), {"fields", "probeLocations", "maxDistance"});
+        keys.insert(keys.end(), {"fields", "probeLocations", "maxDistance", "relativeTo"});
         d.checkKeywords(keys);
         const auto& f = ctx.cloud->fields();
         const auto locations = d.get<std::vector<Vec3>>("probeLocations");
@@ -83,6 +88,13 @@ public:
                               "or give a larger maxDistance");
             index_.push_back(best);
             id_.push_back(f.origId[best]);
+        }
+        if (d.found("relativeTo")) {
+            const std::string wall = d.get<std::string>("relativeTo");
+            relativeTo_ = ctx.cloud->wallIndex(wall);
+            if (relativeTo_ < 0) d.error("relativeTo", "no wall '" + wall + "' in the cloud's boundaries");
+            if (ctx.cloud->wallMotion(relativeTo_).rotates())
+                d.error("relativeTo", "wall '" + wall + "' rotates: motion relative to it is not a translation");
         }
         fields_ = d.get<std::vector<std::string>>("fields");
         std::vector<std::string> valid = {"U", "displacement", "acceleration", "sigma", "rho"};
@@ -123,6 +135,11 @@ public:
                         break;
                     }
             }
+        Vec3 baseU, baseD, baseA; // the wall's prescribed motion (relativeTo), else zero
+        if (relativeTo_ >= 0) {
+            const WallMotion& mo = ctx_.cloud->wallMotion(relativeTo_);
+            baseU = mo.velocityAt(time), baseD = mo.displacementAt(time), baseA = mo.accelerationAt(time);
+        }
         for (std::size_t k = 0; k < fields_.size(); ++k) {
             auto& o = files_[k];
             o << std::setw(17) << time;
@@ -130,11 +147,11 @@ public:
                 o << ' ';
                 const std::string& field = fields_[k];
                 if (field == "U")
-                    vec(o, f.v[i]);
+                    vec(o, f.v[i] - baseU);
                 else if (field == "displacement")
-                    vec(o, f.x[i] - f.x0[i]);
+                    vec(o, f.x[i] - f.x0[i] - baseD);
                 else if (field == "acceleration")
-                    vec(o, f.dvdt[i]);
+                    vec(o, f.dvdt[i] - baseA);
                 else if (field == "rho")
                     o << f.rho[i];
                 else if (field == "sigma")
@@ -166,6 +183,7 @@ private:
     }
     std::vector<std::size_t> index_;
     std::vector<long> id_;
+    int relativeTo_ = -1; ///< wall id of relativeTo, or -1
     std::vector<std::string> fields_;
     std::vector<std::ofstream> files_;
     std::vector<std::filesystem::path> paths_;

@@ -14,6 +14,12 @@ WallMotion::WallMotion(const Dictionary& d) {
         axis_ = (1.0 / mag(axis_)) * axis_;
         omega_ = r.get<double>("omega");
     }
+    if (d.found("motion")) {
+        if (d.found("velocity")) d.error("motion", "give the wall a velocity or a motion, not both");
+        if (d.found("rotation")) d.error("motion", "a wall driven by a motion does not rotate as well");
+        record_ = std::make_shared<const RecordMotion>(d.subDict("motion"));
+        return;
+    }
     const TokenList* vt = d.found("velocity") ? &d.stream("velocity") : nullptr;
     if (vt && !vt->empty() && (*vt)[0].isWord() && (*vt)[0].text == "table") {
         readTable(d, *vt);
@@ -60,12 +66,36 @@ void WallMotion::readTable(const Dictionary& d, const TokenList& t) {
 }
 
 Vec3 WallMotion::velocityAt(double t) const {
+    if (record_) return record_->velocityAt(t);
     if (times_.empty()) return velocity_;
     if (t <= times_.front()) return values_.front();
     if (t >= times_.back()) return values_.back();
     const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
     const double a = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
     return (1 - a) * values_[k - 1] + a * values_[k];
+}
+
+Vec3 WallMotion::displacementAt(double t) const {
+    if (record_) return record_->displacementAt(t);
+    if (times_.empty()) return t * velocity_;
+    // the table held at its ends, integrated exactly (trapezoids up to the knot before t)
+    const auto v = [&](double s) { return velocityAt(s); };
+    const double t0 = std::min(0.0, t), t1 = std::max(0.0, t), sign = t >= 0 ? 1.0 : -1.0;
+    Vec3 sum;
+    double a = t0;
+    for (std::size_t k = 0; k <= times_.size(); ++k) {
+        const double b = k < times_.size() ? std::min(std::max(times_[k], t0), t1) : t1;
+        if (b > a) sum += (0.5 * (b - a)) * (v(a) + v(b));
+        a = std::max(a, b);
+    }
+    return sign * sum;
+}
+
+Vec3 WallMotion::accelerationAt(double t) const {
+    if (record_) return record_->accelerationAt(t);
+    if (times_.size() < 2 || t <= times_.front() || t >= times_.back()) return {};
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+    return (1.0 / (times_[k] - times_[k - 1])) * (values_[k] - values_[k - 1]);
 }
 
 } // namespace sgf

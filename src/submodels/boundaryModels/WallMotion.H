@@ -4,7 +4,8 @@ Description
     The prescribed motion of a wall made of particles (any wall model): a
     translation velocity, constant or a table in time (piecewise linear, held
     beyond its ends), and a rigid rotation about an axis, reached linearly
-    over a ramp time. The wall's particles move with it (cloud/walls/Walls.H);
+    over a ramp time; or a translation driven by an acceleration record or a
+    sine sweep (`motion`, RecordMotion.H). The wall's particles move with it (cloud/walls/Walls.H);
     what the motion means for the soil next to the wall is the wall model's
     (a ghost's velocity, GhostParticles.H).
 
@@ -12,15 +13,19 @@ Usage (in a wall's entry of `boundaries`)
     velocity (0 -0.01 0);                                        // constant
     velocity table ((0 (0 0 0)) (0.1 (0 -0.02 0)) (10 (0 -0.02 0)));
     rotation { origin (0 0 0); axis (0 0 1); omega 2; rampTime 0.05; }
+    motion   { type record; file "constant/motions/H1.txt"; deltaT 0.01; direction (1 0 0); }
 
     | keyword  | meaning                                                   | default |
     | velocity | translation [m/s], a vector or `table ((t (vx vy vz)) ...)` | (0 0 0) |
     | rotation | { origin; axis; omega [rad/s]; rampTime [s] } rigid rotation | none    |
+    | motion   | { type record|sineSweep; ... } (RecordMotion.H), not with velocity | none |
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
 #include "core/primitives/Vec3.H"
+#include "submodels/boundaryModels/RecordMotion.H"
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,14 +37,24 @@ public:
     /// Reads `velocity` and `rotation` of a wall's dictionary (both optional).
     explicit WallMotion(const Dictionary& d);
     /// The keywords it reads (for a model's checkKeywords).
-    static std::vector<std::string> keywords() { return {"velocity", "rotation"}; }
+    static std::vector<std::string> keywords() { return {"velocity", "rotation", "motion"}; }
 
     /// Translation velocity at the start (a table's first value).
     const Vec3& velocity() const { return velocity_; }
     /// Translation velocity at time t (the table's, linear between its points).
     Vec3 velocityAt(double t) const;
-    /// True when the velocity changes with time (a table).
-    bool timeDependent() const { return times_.size() > 1; }
+    /// True when the velocity changes with time (a table, a record).
+    bool timeDependent() const { return times_.size() > 1 || record_; }
+    /// The translation since time 0 (the velocity's exact integral; a record's displacement).
+    Vec3 displacementAt(double t) const;
+    /// The translation's acceleration at t (zero for a constant velocity; a table's slope).
+    Vec3 accelerationAt(double t) const;
+    /// The record or sweep that drives the wall, or null.
+    const RecordMotion* record() const { return record_.get(); }
+    /// The wall's translation from time t0 over dt: exact for a record; dt * velocity else.
+    Vec3 translation(double t0, double dt, const Vec3& velocity) const {
+        return record_ ? record_->displacementAt(t0 + dt) - record_->displacementAt(t0) : dt * velocity;
+    }
     /// Rigid rotation (omega == 0: none).
     bool rotates() const { return omega_ != 0.0; }
     bool rampsRotation() const { return rampTime_ > 0; }
@@ -58,6 +73,7 @@ private:
     Vec3 axis_{0, 0, 1}, origin_;
     std::vector<double> times_; ///< velocity table
     std::vector<Vec3> values_;
+    std::shared_ptr<const RecordMotion> record_;
 };
 
 } // namespace sgf
