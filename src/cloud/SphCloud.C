@@ -64,6 +64,7 @@ void SphCloud::setupMaterials(const Dictionary& props) {
         m.model = ConstitutiveModel::New(mats.subDict(name), geom_.dim);
         m.model->addState(f_);
         soundSpeed_.push_back(m.model->waveSpeed(m.model->rho0()));
+        shearSpeed_.push_back(std::sqrt(m.model->elastic().G / m.model->rho0()));
         materials_.push_back(std::move(m));
     }
     f_.addScalar("epsilonP"); // written for every material (zero where elastic)
@@ -73,11 +74,26 @@ void SphCloud::setupBoundaries(const Dictionary& props, const CloudData* walls) 
     const Dictionary empty;
     const Dictionary* bd = props.findDict("boundaries");
     const Dictionary& b = bd ? *bd : empty;
-    // boundaries without particles (those that are no wall of setParticles) make images
+    // boundaries without particles (those that are no wall of setParticles) make images or load
+    // the soil next to them
     const double reach = kernel_->cutoff() + skin_;
-    for (const auto& key : b.keys())
-        if (std::find(geom_.wallNames.begin(), geom_.wallNames.end(), key) == geom_.wallNames.end())
-            images_.add(b, key, geom_.spacing, f_, reach, geom_.wallNames);
+    for (const auto& key : b.keys()) {
+        if (std::find(geom_.wallNames.begin(), geom_.wallNames.end(), key) != geom_.wallNames.end()) continue;
+        if (!b.isDict(key)) b.error(key, "expected a sub-dictionary for boundary '" + key + "'");
+        auto model = BoundaryModel::New(b.subDict(key), key, geom_.spacing);
+        if (model->hasParticles()) {
+            std::string names;
+            for (const auto& w : geom_.wallNames) names += w + " ";
+            b.error(key,
+                    "boundary '" + key + "' is not a wall made by setParticles (walls: " + names +
+                        "); only boundaries that make images (symmetryPlane, periodic) or load the soil "
+                        "(quiet) need no particles");
+        }
+        if (model->loadsSoil())
+            tractions_.add(std::move(model), b.subDict(key), f_, reach);
+        else
+            images_.add(std::move(model), b.subDict(key), f_, reach);
+    }
     walls_.setup(b, geom_.wallNames, geom_.spacing, walls, f_);
 }
 
@@ -110,6 +126,7 @@ void SphCloud::ensureNeighbours() {
     if (rebuild) {
         images_.wrap(f_);
         images_.rebuild(f_, kernel_->cutoff() + skin_);
+        if (!tractions_.empty()) tractions_.rebuild(f_, skin_);
         nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim, ranges());
         balance_.afterBuild(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall),
                             times_.interactionThreads, times_.interactionWork, times_.constitutiveThreads);
@@ -138,6 +155,7 @@ void SphCloud::computeRatesAhead(double dt) {
         if (kernelCorrection_ == 2 || (tensile_->removesMeanWeight() && nTensile_ > 0)) correctionPass();
         momentumSums();
         if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
+        if (!tractions_.empty()) tractions_.addTo(f_, soilState(), walls_.clock());
     }
     if (dt > 0) unpredictStress();
     followBalance();
@@ -275,6 +293,36 @@ std::string SphCloud::loopVariant() const {
               : kernelCorrection_ ? "velocity gradient"
                                   : "off");
     return s.str();
+}
+
+SoilTractions::StateOf SphCloud::soilState() const {
+    // the velocity the last rate evaluation used (the packed state), else the particle's own
+    return [this](std::size_t i) {
+        SoilParticle s;
+        s.x = f_.x[i];
+        if (geom_.dim == 3 && pack3_.size() > i)
+            s.v = pack3_[i].vel();
+        else if (geom_.dim == 2 && pack2_.size() > i)
+            s.v = pack2_[i].vel();
+        else
+            s.v = f_.v[i];
+        s.cp = soundSpeed_[f_.material[i]];
+        s.cs = shearSpeed_[f_.material[i]];
+        return s;
+    };
+}
+
+SoilTractions::Power SphCloud::boundaryPower() const {
+    if (tractions_.empty()) return {};
+    const auto own = [this](std::size_t i) { // the state as it is now (not the packed one)
+        SoilParticle s;
+        s.x = f_.x[i];
+        s.v = f_.v[i];
+        s.cp = soundSpeed_[f_.material[i]];
+        s.cs = shearSpeed_[f_.material[i]];
+        return s;
+    };
+    return tractions_.power(f_, own, walls_.clock());
 }
 
 } // namespace sgf

@@ -13,6 +13,7 @@ Description
         CloudHealth.C        what the run's guards ask (RunGuards.H)
         walls/Walls          wall models and particles: motion, removal, loads, guard
         images/Images        symmetry and periodic images
+        tractions/SoilTractions  boundaries that load the soil next to them (quiet)
         balance/ThreadBalance  the split of the particles among the threads
         StressSnapshot       stress and model state kept and put back
     The sums over neighbours are in src/sph (MomentumSums.H, CorrectionMatrix.H),
@@ -37,6 +38,7 @@ Usage (constant/cloudProperties)
 #include "cloud/SurfaceLoads.H"
 #include "cloud/balance/ThreadBalance.H"
 #include "cloud/images/Images.H"
+#include "cloud/tractions/SoilTractions.H"
 #include "cloud/walls/Walls.H"
 #include "core/dictionary/Dictionary.H"
 #include "io/CloudData.H"
@@ -169,7 +171,13 @@ public:
     /// The surface loads, a line each (for the banner).
     std::vector<std::string> surfaceLoadNotes() const { return surfaceLoads_.describe(); }
     /// The walls' warnings about risky settings (BoundaryModel::notes), for the banner.
-    std::vector<std::string> wallNotes() const { return walls_.notes(); }
+    std::vector<std::string> wallNotes() const {
+        std::vector<std::string> n = walls_.notes(), t = tractions_.notes();
+        n.insert(n.end(), t.begin(), t.end());
+        return n;
+    }
+    /// The power the soil-loading boundaries (quiet) exchange with the soil now (SoilTractions.H).
+    SoilTractions::Power boundaryPower() const;
     /// One-line description of the compiled loop variant (for the banner).
     std::string loopVariant() const;
 
@@ -245,8 +253,11 @@ private:
     SurfaceLoads surfaceLoads_;
     std::vector<Material> materials_;
     std::vector<double> soundSpeed_; ///< per material
+    std::vector<double> shearSpeed_; ///< per material: sqrt(G / rho0)
     Walls walls_;
     Images images_;
+    SoilTractions tractions_;
+    SoilTractions::StateOf soilState() const; ///< a soil particle at the evaluation time, for tractions_
     NeighbourList nl_;
     long wallCorrections_ = 0;
     ThreadBalance balance_;

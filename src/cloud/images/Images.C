@@ -2,18 +2,8 @@
 
 namespace sgf {
 
-void Images::add(const Dictionary& b, const std::string& key, double dx, const ParticleFields& f, double reach,
-                 const std::vector<std::string>& wallNames) {
-    if (!b.isDict(key)) b.error(key, "expected a sub-dictionary for boundary '" + key + "'");
-    auto model = BoundaryModel::New(b.subDict(key), key, dx);
-    if (model->hasParticles()) {
-        std::string walls;
-        for (const auto& w : wallNames) walls += w + " ";
-        b.error(key,
-                "boundary '" + key + "' is not a wall made by setParticles (walls: " + walls +
-                    "); only boundaries that make images (symmetryPlane, periodic) need no particles");
-    }
-    model->checkSoil(f.x, f.nSoil, reach, b.subDict(key));
+void Images::add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f, double reach) {
+    model->checkSoil(f.x, f.nSoil, reach, d);
     if (model->wraps()) wrapping_.push_back(model.get());
     for (const auto& t : model->imageTransforms()) transforms_.push_back(t);
     models_.push_back(std::move(model));

@@ -22,11 +22,9 @@ namespace sgf {
 
 class Images {
 public:
-    /// The boundary model of entry `name` of `boundaries` b, which is none of the walls with
-    /// particles (wallNames): it must make images. reach: how far from a plane the soil is
-    /// copied (kernel support plus skin).
-    void add(const Dictionary& b, const std::string& name, double dx, const ParticleFields& f, double reach,
-             const std::vector<std::string>& wallNames);
+    /// A boundary model that makes images (of entry d of `boundaries`). reach: how far from a
+    /// plane the soil is copied (kernel support plus skin).
+    void add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f, double reach);
     bool empty() const { return transforms_.empty(); }
     std::size_t nWrapping() const { return wrapping_.size(); }
     std::size_t nBoundaries() const { return models_.size(); }

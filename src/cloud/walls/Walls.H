@@ -48,6 +48,8 @@ public:
     /// The time at the step's start: a wall driven by a record moves by its displacement from
     /// here, over the moves of the step (their dt add up).
     void startStep(double t) { clock_ = t; }
+    /// The time of the walls' positions (the step's start, advanced by each move).
+    double clock() const { return clock_; }
     /// The model of wall `wallId` (its motion: record(), velocityAt ...).
     const BoundaryModel& model(int wallId) const { return *models_[static_cast<std::size_t>(wallId)]; }
     /// Move the wall particles over dt; true when one moved. `movedFar` says whether one moved past

@@ -7,7 +7,9 @@ Description
         (lagrangian/walls, tagged by wallId), which may move (WallMotion.H)
         and be removed at a given time (the gate of a column: `removeAt 0.2;`),
       - or a boundary without particles that makes images of the soil
-        (symmetryPlane, periodic; ImageTransform.H).
+        (symmetryPlane, periodic; ImageTransform.H),
+      - or a boundary without particles that puts tractions on the soil
+        particles next to it (quiet: soilAcceleration).
     A wall model owns what its particles mean for a soil particle next to
     them (its contact), as SPHinXsys's contact relations do:
       partners  the state a wall particle has in the soil particle's SPH sums
@@ -34,6 +36,7 @@ Usage
         left  { type repulsive; D 10; r0 0.002; p1 12; p2 4; }
         mid   { type symmetryPlane; point (0 0 0); normal (1 0 0); }
         sides { type periodic; point (0 0 0); normal (1 0 0); period 0.1; }
+        right { type quiet; point (2 0 0); normal (-1 0 0); }
     }
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
@@ -68,6 +71,12 @@ struct WallParticles {
     const double* distance = nullptr; ///< distance behind the wall plane
     long begin = 0;
     double dMin = 0; ///< floor of a soil particle's distance to the plane (half a spacing)
+};
+
+/// A soil particle as a boundary that loads it sees it (loadsSoil), at the evaluation time.
+struct SoilParticle {
+    Vec3 x, v;
+    double cp = 0, cs = 0; ///< its material's P- and S-wave speeds (small-strain moduli, rho0)
 };
 
 /// What a wall particle is in a soil particle's SPH sums.
@@ -123,6 +132,19 @@ public:
     virtual bool wraps() const { return false; }
     /// Put x back into the box; returns the shift applied (zero: none).
     virtual Vec3 wrap(Vec3& x) const { return {}; }
+
+    // ---- boundaries without particles that load the soil next to them ----
+    /// True for a boundary that puts tractions on soil particles (instead of making images).
+    virtual bool loadsSoil() const { return false; }
+    /// How far into the soil soil particle x is (negative: outside); it is loaded while this is
+    /// below soilReach().
+    virtual double soilDistance(const Vec3& x) const { return std::numeric_limits<double>::max(); }
+    virtual double soilReach() const { return 0; }
+    /// The acceleration the boundary gives soil particle s at time t (while within reach).
+    virtual Vec3 soilAcceleration(const SoilParticle& s, double t) const { return {}; }
+    /// Of that acceleration, the part a prescribed incoming motion drives (zero for none): the
+    /// power m a_in . v is the energy the boundary puts in, the rest is what it absorbs.
+    virtual Vec3 soilInputAcceleration(const SoilParticle& s, double t) const { return {}; }
 
 protected:
     /// The `normal` entry made unit length (an error naming it when it is zero).

@@ -4,7 +4,9 @@
 // dx 1 cm, E 1 MPa, nu 0.3, rho 1000) under gravity, in its geostatic stress (sigma_yy =
 // -rho g (H - y), sigma_xx = nu/(1-nu) sigma_yy), resting on a floor between two side walls.
 // A model with particles is all three walls (three layers each); a model without particles
-// (symmetryPlane, periodic) is the left side (periodic: both sides), with ghost walls elsewhere.
+// (symmetryPlane, periodic, quiet) is the left side (periodic: both sides), with ghost walls
+// elsewhere. (A quiet side holds no static load: its dashpots let the block's geostatic
+// sigma_xx push it out at sigma_xx / (rho cp), about 1 cm/s, well inside the limits.)
 //   MomentumBalanceWithWallLoad  after 0.02 s in contact, sum m a - M g + sum over walls of the
 //                                wall load = 0 to round-off: every force a wall puts on the soil
 //                                is in its load, and the walls carry the block (walls with
@@ -38,6 +40,9 @@ const SampleTable<std::string> samples = {
     {"symmetryPlane", {"type symmetryPlane; point (0 0 0); normal (1 0 0);"}},
     {"periodic", {"type periodic; point (0 0 0); normal (1 0 0); period 0.1;"}},
     {"springWall", {"type springWall; k 1e4; range 0.01;"}},
+    {"quiet",
+     {"type quiet; point (0 0 0); normal (1 0 0);",
+      "type quiet; point (0 0 0); normal (1 0 0); cp 36; cs 19; layers 2;"}},
 };
 
 struct Scene {

@@ -1,0 +1,57 @@
+#include "cloud/tractions/SoilTractions.H"
+
+namespace sgf {
+
+void SoilTractions::add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f,
+                        double reach) {
+    model->checkSoil(f.x, f.nSoil, reach, d);
+    models_.push_back(std::move(model));
+    candidates_.emplace_back();
+}
+
+std::vector<std::string> SoilTractions::notes() const {
+    std::vector<std::string> all;
+    for (const auto& m : models_)
+        for (auto& line : m->notes()) all.push_back(std::move(line));
+    return all;
+}
+
+void SoilTractions::rebuild(const ParticleFields& f, double pad) {
+    for (std::size_t b = 0; b < models_.size(); ++b) {
+        auto& c = candidates_[b];
+        c.clear();
+        const double reach = models_[b]->soilReach() + pad;
+        for (std::size_t i = 0; i < f.nSoil; ++i)
+            if (models_[b]->soilDistance(f.x[i]) < reach) c.push_back(i);
+    }
+}
+
+void SoilTractions::addTo(ParticleFields& f, const StateOf& state, double t) const {
+    for (std::size_t b = 0; b < models_.size(); ++b) {
+        const BoundaryModel& m = *models_[b];
+        for (std::size_t i : candidates_[b])
+            if (m.soilDistance(f.x[i]) < m.soilReach()) f.dvdt[i] += m.soilAcceleration(state(i), t);
+    }
+}
+
+SoilTractions::Power SoilTractions::power(const ParticleFields& f, const StateOf& state, double t) const {
+    Power p;
+    for (std::size_t b = 0; b < models_.size(); ++b) {
+        const BoundaryModel& m = *models_[b];
+        for (std::size_t i : candidates_[b]) {
+            if (!(m.soilDistance(f.x[i]) < m.soilReach())) continue;
+            const SoilParticle s = state(i);
+            p.total += f.m[i] * dot(m.soilAcceleration(s, t), s.v);
+            p.input += f.m[i] * dot(m.soilInputAcceleration(s, t), s.v);
+        }
+    }
+    return p;
+}
+
+std::size_t SoilTractions::nLoaded(std::size_t b, const ParticleFields& f) const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < f.nSoil; ++i) n += models_[b]->soilDistance(f.x[i]) < models_[b]->soilReach();
+    return n;
+}
+
+} // namespace sgf
