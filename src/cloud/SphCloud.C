@@ -154,7 +154,7 @@ void SphCloud::computeRatesAhead(double dt) {
         // (the mean weight only while the pair-stress term runs: some particle has a tensor)
         if (kernelCorrection_ == 2 || (tensile_->removesMeanWeight() && nTensile_ > 0)) correctionPass();
         momentumSums();
-        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_);
+        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_, walls_.clock());
         if (!tractions_.empty()) tractions_.addTo(f_, soilState(), walls_.clock());
     }
     if (dt > 0) unpredictStress();

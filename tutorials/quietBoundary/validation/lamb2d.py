@@ -4,7 +4,8 @@ lamb2d.py -- reference solution of the 2-D (plane-strain) Lamb problem:
 vertical line load on the free surface of a homogeneous, isotropic, linear
 elastic half-space; surface displacements at horizontal distance x.
 
-Run the self-test with      /usr/bin/python3 lamb2d.py --selftest
+Run the self-test with      /usr/bin/python3 lamb2d.py --selftest   (~25 s)
+   (add --strict for an extra ~1 min independent check with a 3 us filter)
 Draw the example plot with  /usr/bin/python3 lamb2d.py --plot /tmp/lamb_example.png
 (only numpy, scipy and -- for the plot -- matplotlib are used).
 
@@ -174,14 +175,28 @@ self-test, not copied from a printed equation; equation numbers in the books
 were not checked.
 
 ===========================================================================
-7. Accuracy (measured by --selftest, see the report it prints)
+7. Accuracy (measured by --selftest / --strict; numbers for the test medium
+   K = 7.3 GPa, G = 2.8 GPa, rho = 2842 kg/m^3 -> cp = 1970.34 m/s (not
+   1963), cs = 992.58 m/s, cR = 925.10 m/s, nu = 0.32996)
 ===========================================================================
-* quadrature: 40 vs 80 Gauss points per panel: ~1e-13 relative;
-* independent complex-frequency wavenumber solution (both smoothed by the
-  same 10 us Gaussian): agreement ~1e-5 of the peak, line and strip loads,
-  u_z and u_x, triangular pulses of 1 ms and 0.2 ms, x = 0.5, 1, 2 m;
-* Flamant late-time difference: ~1e-6 relative at t = 1 s;
-  horizontal static value: ~1e-13 relative.
+* p-quadrature: 40 vs 80 Gauss points per panel differ by < 1e-12 of the peak
+  (line and strip, u_z and u_x, both pulses, x = 0.5, 1, 2 m).
+* Independent check: complex-frequency wavenumber integration of a directly
+  solved (non-potential) plane-wave system, both results smoothed by the same
+  Gaussian (sigma = 10 us): max difference 3.3e-6 of the peak over 24
+  histories (line and strip b = 0.05 m; u_z, u_x; triangles of 1 ms and
+  0.2 ms; x = 0.5, 1, 2 m; 0 <= t <= 4 ms).  With --strict (sigma = 3 us,
+  x = 1 m, line load): 2e-6 of the peak.  The filter itself changes the
+  unfiltered peaks by up to 7 % (10 us) / 1.5 % (3 us), so the comparison
+  is made like-for-like; the unfiltered Cagniard result is what the public
+  functions return.
+* Flamant: late-time u_z(0.5 m) - u_z(2 m) of the step response differs from
+  the static value by 1.0e-4 (t = 0.1 s) and 1.0e-6 (t = 1 s), i.e. it
+  converges like (x/(cs t))^2 as predicted; u_x(t > x/cR) equals the static
+  -(1-2nu)F/(4G) to 4e-14.
+* Exact zero before x/cp; onset ~ (t - x/cp)^(3/2).
+* Speed: one receiver, 2000 samples, triangular pulse: ~0.1 s (line),
+  ~0.2 s (strip).
 """
 
 import math
@@ -870,6 +885,35 @@ def selftest(verbose=True, sigma=10e-6):
     return all(r[3] for r in rows), rows
 
 
+def strict_fk_check(sigma=3e-6, x=1.0, verbose=True):
+    """Optional, slower (~1 min) version of self-test (c): Gaussian filter of
+    only 3 us (the filter then changes the unfiltered peaks by < 2 %), receiver
+    x = 1 m, both triangular pulses, u_z and u_x, line load."""
+    med = _medium(RHO, KB, GS)
+    t_fk = np.arange(0, 3.0e-3 + 1e-12, 5e-6)
+    tabs = [triangle_pulse(0.2e-3, F0), triangle_pulse(1e-3, F0)]
+    t0 = time.time()
+    fk = fk_reference((x,), t_fk, tabs, RHO, KB, GS, sigma=sigma)
+    tfk = time.time() - t0
+    dtf = sigma / 120
+    tf = np.arange(0, 3.0e-3 + 10 * sigma, dtf)
+    idx = np.rint(t_fk / dtf).astype(int)
+    worst = 0.0
+    for it, tab in enumerate(tabs):
+        uz, ux = med.line_response(x, tf, tab)
+        for comp, u, uf in (("uz", uz, fk["line"][0][it, 0]), ("ux", ux, fk["line"][1][it, 0])):
+            us = _gauss_smooth(u, dtf, sigma)[idx]
+            err = np.max(np.abs(us - uf)) / np.max(np.abs(us))
+            filt = np.max(np.abs(us - u[idx])) / np.max(np.abs(u[idx]))
+            worst = max(worst, err)
+            if verbose:
+                print("  strict FK: td=%.1f ms x=%g %s: err/peak %.2e  (filter effect %.2e)"
+                      % (tab[0][-1] * 1e3, x, comp, err, filt))
+    if verbose:
+        print("  strict FK (sigma=%g us) worst %.2e, FK time %.0f s" % (sigma * 1e6, worst, tfk))
+    return worst
+
+
 # ---------------------------------------------------------------------------
 #  Example plot
 # ---------------------------------------------------------------------------
@@ -909,7 +953,11 @@ if __name__ == "__main__":
         i = args.index("--plot")
         png = args[i + 1] if i + 1 < len(args) else "/tmp/lamb_example.png"
         print("wrote", plot_example(png))
-    if "--selftest" in args or not args:
+    if "--selftest" in args or "--strict" in args or not args:
         ok, _ = selftest()
+        if "--strict" in args:
+            w = strict_fk_check()
+            ok = ok and w < 1e-3
+            print("(c') strict FK check (sigma=3us): %.2e  %s" % (w, "PASS" if w < 1e-3 else "FAIL"))
         print("\nSELFTEST", "PASSED" if ok else "FAILED")
         sys.exit(0 if ok else 1)
