@@ -154,8 +154,9 @@ void SphCloud::computeRatesAhead(double dt) {
         // (the mean weight only while the pair-stress term runs: some particle has a tensor)
         if (kernelCorrection_ == 2 || (tensile_->removesMeanWeight() && nTensile_ > 0)) correctionPass();
         momentumSums();
-        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_, walls_.clock());
-        if (!tractions_.empty()) tractions_.addTo(f_, soilState(), walls_.clock());
+        ratesTime_ = walls_.clock(); // the time of the walls' and the soil's positions
+        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_, ratesTime_);
+        if (!tractions_.empty()) tractions_.addTo(f_, soilState(), ratesTime_);
     }
     if (dt > 0) unpredictStress();
     followBalance();
@@ -237,10 +238,9 @@ void SphCloud::correctionPass() {
     if (mean) images_.copyToImages(f_, meanWeight_, [](const ImageTransform&, double c) { return c; });
 }
 
-void SphCloud::momentumSums() {
-    const WallContacts walls = wallContacts();
+MomentumInput SphCloud::momentumInput(const WallContacts& walls, ParticleFields& out) const {
     MomentumInput in;
-    in.f = &f_;
+    in.f = &out;
     in.pack2 = &pack2_;
     in.pack3 = &pack3_;
     in.nl = &nl_;
@@ -256,6 +256,12 @@ void SphCloud::momentumSums() {
     in.R = R_.data();
     in.meanWeight = tensile_->removesMeanWeight() ? meanWeight_.data() : nullptr;
     in.Binv = Binv_.data();
+    return in;
+}
+
+void SphCloud::momentumSums() {
+    const WallContacts walls = wallContacts();
+    MomentumInput in = momentumInput(walls, f_);
     times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges().size() - 1), 0.0);
     times_.interactionWork.resize(times_.interactionThreads.size(), 0.0);
     in.timing.busy = &times_.interactionThreads;

@@ -178,6 +178,20 @@ public:
     }
     /// The power the soil-loading boundaries (quiet) exchange with the soil now (SoilTractions.H).
     SoilTractions::Power boundaryPower() const;
+    /// The energies of the soil now and the powers that change them at the last rate evaluation
+    /// (its velocities, densities and stresses: EnergyPowers.C; functionObjects/energyBalance).
+    /// The viscous power costs one more pass of the momentum sums without the viscosity, into a
+    /// copy of the fields.
+    struct EnergyPowers {
+        double kinetic = 0, elastic = 0; ///< sum m v^2 / 2; the stored elastic energy (elasticEnergy)
+        double gravity = 0; ///< sum m g . v
+        double walls = 0; ///< the walls' power on the soil: sum over walls of -(load . v_wall + torque . omega)
+        double loads = 0; ///< the surface loads': sum F(t) . v
+        double quiet = 0, quietInput = 0; ///< the quiet boundaries' (SoilTractions::Power)
+        double viscous = 0; ///< the artificial viscosity's: sum m a_visc . v (<= 0)
+        double stress = 0; ///< the stress power sum V sigma : D (the internal work's rate)
+    };
+    EnergyPowers energyPowers() const;
     /// One-line description of the compiled loop variant (for the banner).
     std::string loopVariant() const;
 
@@ -202,6 +216,10 @@ private:
     void pairStressTensors(double dt);
     void correctionPass();
     void momentumSums();
+    /// The momentum sums' input, their rates written into `out` (f_, or a scratch copy of it).
+    MomentumInput momentumInput(const WallContacts& walls, ParticleFields& out) const;
+    mutable std::unique_ptr<ArtificialViscosity> inviscid_; ///< energyPowers' pass without the viscosity
+    mutable ParticleFields energyScratch_; ///< its copy of the fields, which that pass overwrites
     void ensureNeighbours(); ///< rebuild the lists when a particle moved too far; refresh the images
     WallContacts wallContacts() const { return walls_.contacts(f_, 0.5 * geom_.spacing); }
     void predictStress(double dt);
@@ -274,6 +292,7 @@ private:
     double soilMass_ = 0, energyFloor_ = 0, loadWork_ = 0; ///< loadWork_: W of kineticEnergyBound, last measured
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
     bool ratesValid_ = false;
+    double ratesTime_ = 0; ///< time of the last rate evaluation (of the loads and tractions in it)
     int kernelCorrection_ = 0; ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_; ///< B^-1 per particle (kernelCorrection_ 2)
     PhaseTimes times_;

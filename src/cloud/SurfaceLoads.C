@@ -95,7 +95,7 @@ SurfaceLoads::SurfaceLoads(const Dictionary& d, const ParticleFields& f, double 
 }
 
 void SurfaceLoads::addTo(ParticleFields& f, double t) const {
-    if (!histories_.empty() && lastTime_ >= 0 && t > lastTime_) timedWork_ += (t - lastTime_) * power(f, t);
+    if (!histories_.empty() && lastTime_ >= 0 && t > lastTime_) timedWork_ += (t - lastTime_) * power(f.v, t);
     lastTime_ = t;
     for (std::size_t k = 0; k < particle_.size(); ++k) {
         const std::size_t i = particle_[k];
@@ -104,11 +104,11 @@ void SurfaceLoads::addTo(ParticleFields& f, double t) const {
     }
 }
 
-double SurfaceLoads::power(const ParticleFields& f, double t) const {
+double SurfaceLoads::power(const std::vector<Vec3>& v, double t) const {
     double p = 0;
     for (std::size_t k = 0; k < particle_.size(); ++k) {
         const double factor = history_[k] < 0 ? 1.0 : histories_[static_cast<std::size_t>(history_[k])].at(t);
-        p += factor * dot(force_[k], f.v[particle_[k]]);
+        p += factor * dot(force_[k], v[particle_[k]]);
     }
     return p;
 }

@@ -52,8 +52,8 @@ public:
     /// Work the loads have done: sum F . (x - x0) for constant loads [J], plus the summed work
     /// of those with a history (since this run started).
     double work(const ParticleFields& f) const;
-    /// Their power now, sum F(t) . v [W].
-    double power(const ParticleFields& f, double t) const;
+    /// Their power at time t for soil velocities v, sum F(t) . v [W].
+    double power(const std::vector<Vec3>& v, double t) const;
     /// One line per load for the banner.
     std::vector<std::string> describe() const { return notes_; }
 

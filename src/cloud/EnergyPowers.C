@@ -1,0 +1,58 @@
+// The soil's energies and the powers that change them, for the energy balance (SphCloud.H:
+// EnergyPowers; functionObjects/energyBalance; docs/theory.md §13).
+#include "cloud/SphCloud.H"
+#include "sph/MomentumSums.H"
+
+namespace sgf {
+
+SphCloud::EnergyPowers SphCloud::energyPowers() const {
+    EnergyPowers e;
+    const long n = static_cast<long>(f_.nSoil);
+    // the powers at the last rate evaluation: its velocities, density and stress (the packed state)
+    const SoilTractions::StateOf state = soilState();
+    const bool packed = ratesValid_ && (geom_.dim == 3 ? pack3_.size() : pack2_.size()) >= f_.nSoil;
+    std::vector<Vec3> v(f_.nSoil);
+    double kinetic = 0, gravity = 0, stress = 0;
+#pragma omp parallel for reduction(+ : kinetic, gravity, stress) schedule(static)
+    for (long i = 0; i < n; ++i) {
+        kinetic += 0.5 * f_.m[i] * mag2(f_.v[i]);
+        double rho = f_.rho[i];
+        SymmTensor P = (1.0 / (rho * rho)) * f_.sigma[i];
+        v[i] = f_.v[i];
+        if (packed && geom_.dim == 3)
+            v[i] = pack3_[i].vel(), rho = pack3_[i].rho, P = pack3_[i].P();
+        else if (packed)
+            v[i] = pack2_[i].vel(), rho = pack2_[i].rho, P = pack2_[i].P();
+        gravity += f_.m[i] * dot(gravity_, v[i]);
+        stress += f_.m[i] * rho * ddot(P, f_.strainRate[i]); // V sigma : D with V = m / rho, sigma = rho^2 P
+    }
+    e.kinetic = kinetic, e.gravity = gravity, e.stress = stress;
+    e.elastic = elasticEnergy();
+    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) { // what the soil does to a wall, reversed
+        const WallMotion& mo = walls_.model(w).motion();
+        const Vec3 u = mo.velocityAt(ratesTime_), omega = mo.angularVelocityAt(ratesTime_);
+        if (mag2(u) == 0 && mag2(omega) == 0) continue;
+        const WallLoad l = wallLoad(w, mo.rotationOrigin());
+        e.walls -= dot(l.force, u) + dot(l.torque, omega);
+    }
+    if (!surfaceLoads_.empty()) e.loads = surfaceLoads_.power(v, ratesTime_);
+    if (!tractions_.empty()) {
+        const SoilTractions::Power q = tractions_.power(f_, state, ratesTime_);
+        e.quiet = q.total, e.quietInput = q.input;
+    }
+    if (viscosity_->active() && ratesValid_) {
+        // the sums once more without the viscosity, into a copy of the fields: a_visc = a - a_inviscid
+        if (!inviscid_) inviscid_ = ArtificialViscosity::New(Dictionary::fromString("type none;", "energyPowers"));
+        energyScratch_ = f_;
+        const WallContacts walls = wallContacts();
+        inviscid_->momentumSums(momentumInput(walls, energyScratch_));
+        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(energyScratch_, ratesTime_); // as computeRatesAhead adds them
+        if (!tractions_.empty()) tractions_.addTo(energyScratch_, state, ratesTime_);
+        double viscous = 0;
+        for (long i = 0; i < n; ++i) viscous += f_.m[i] * dot(f_.dvdt[i] - energyScratch_.dvdt[i], v[i]);
+        e.viscous = viscous;
+    }
+    return e;
+}
+
+} // namespace sgf
