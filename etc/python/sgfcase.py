@@ -13,6 +13,7 @@ etc/bashrc sets, or else the project that holds the script: tutorials/<name>/val
     dx = sgfcase.entry('0/uniform/lagrangian/soil/cloudProperties', 'particleSpacing')  # 0.005
     plt = sgfcase.pyplot()                           # matplotlib.pyplot, headless (Agg)
     sgfcase.regression('runout', 0.3612)             # 'REGRESSION runout 0.3612' with SGF_REGRESSION_VALUES=1
+    return sgfcase.finish(fig, ax.flat, lines, ok, 'validation/x.png')   # legends, PNG, result.txt, status
 """
 import os
 import re
@@ -193,6 +194,21 @@ def pyplot():
     matplotlib.rcParams.update(PLOT_DEFAULTS)
     import matplotlib.pyplot as plt
     return plt
+
+
+def finish(fig, axes, lines, ok, png, result='validation/result.txt', grid='major'):
+    """The end of a validation: grid and legend on every axis, the figure saved to png, the line
+    'overall: PASS|FAIL' appended, the lines written to result and printed; returns the exit status."""
+    for a in axes:
+        a.grid(alpha=0.3, which=grid)
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png)
+    lines.append('overall: %s' % ('PASS' if ok else 'FAIL'))
+    with open(result, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+    print('\n'.join(lines))
+    return 0 if ok else 1
 
 
 def speed_error_plot(series, xlabel, ylabel, title, path='validation/speedError.png'):

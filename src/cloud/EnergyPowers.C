@@ -28,10 +28,27 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
     }
     e.kinetic = kinetic, e.gravity = gravity, e.stress = stress;
     e.elastic = elasticEnergy();
-    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) { // what the soil does to a wall, reversed
+    // the walls' power: a single moving wall's is v_wall times the whole force the walls put on
+    // the soil, sum m a - M g - the loads' and tractions' forces (every pair term between soil and
+    // wall in it, the viscous ones too; the soil's own pairs cancel); with several moving walls each
+    // wall's load (Walls::load: the stress pairs only) times its velocity
+    int moving = 0;
+    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
+        const WallMotion& mo = walls_.model(w).motion();
+        moving += mag2(mo.velocityAt(ratesTime_)) > 0 || mag2(mo.angularVelocityAt(ratesTime_)) > 0;
+    }
+    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
         const WallMotion& mo = walls_.model(w).motion();
         const Vec3 u = mo.velocityAt(ratesTime_), omega = mo.angularVelocityAt(ratesTime_);
         if (mag2(u) == 0 && mag2(omega) == 0) continue;
+        if (moving == 1 && mag2(omega) == 0 && ratesValid_) {
+            Vec3 F;
+            for (long i = 0; i < n; ++i) F += f_.m[i] * (f_.dvdt[i] - gravity_);
+            F -= surfaceLoads_.empty() ? Vec3{} : surfaceLoads_.force(ratesTime_);
+            F -= tractions_.empty() ? Vec3{} : tractions_.force(f_, state, ratesTime_);
+            e.walls += dot(F, u);
+            continue;
+        }
         const WallLoad l = wallLoad(w, mo.rotationOrigin());
         e.walls -= dot(l.force, u) + dot(l.torque, omega);
     }

@@ -120,4 +120,11 @@ double SurfaceLoads::work(const ParticleFields& f) const {
     return w;
 }
 
+Vec3 SurfaceLoads::force(double t) const {
+    Vec3 F;
+    for (std::size_t k = 0; k < particle_.size(); ++k)
+        F += (history_[k] < 0 ? 1.0 : histories_[static_cast<std::size_t>(history_[k])].at(t)) * force_[k];
+    return F;
+}
+
 } // namespace sgf

@@ -52,6 +52,8 @@ public:
     /// Work the loads have done: sum F . (x - x0) for constant loads [J], plus the summed work
     /// of those with a history (since this run started).
     double work(const ParticleFields& f) const;
+    /// Their total force at time t [N; per metre in 2-D].
+    Vec3 force(double t) const;
     /// Their power at time t for soil velocities v, sum F(t) . v [W].
     double power(const std::vector<Vec3>& v, double t) const;
     /// One line per load for the banner.

@@ -48,6 +48,16 @@ SoilTractions::Power SoilTractions::power(const ParticleFields& f, const StateOf
     return p;
 }
 
+Vec3 SoilTractions::force(const ParticleFields& f, const StateOf& state, double t) const {
+    Vec3 F;
+    for (std::size_t b = 0; b < models_.size(); ++b) {
+        const BoundaryModel& m = *models_[b];
+        for (std::size_t i : candidates_[b])
+            if (m.soilDistance(f.x[i]) < m.soilReach()) F += f.m[i] * m.soilAcceleration(state(i), t);
+    }
+    return F;
+}
+
 std::size_t SoilTractions::nLoaded(std::size_t b, const ParticleFields& f) const {
     std::size_t n = 0;
     for (std::size_t i = 0; i < f.nSoil; ++i) n += models_[b]->soilDistance(f.x[i]) < models_[b]->soilReach();

@@ -40,6 +40,8 @@ public:
         double total = 0, input = 0;
     };
     Power power(const ParticleFields& f, const StateOf& state, double t) const;
+    /// Their total force on the soil now, sum m a.
+    Vec3 force(const ParticleFields& f, const StateOf& state, double t) const;
     /// Soil particles within reach of boundary b now (for tests and the banner).
     std::size_t nLoaded(std::size_t b, const ParticleFields& f) const;
 

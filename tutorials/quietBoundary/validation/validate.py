@@ -143,12 +143,7 @@ def main():
     ok &= good
     lines.append('quiet reflects less than rigid at MN2 (dx %g): %.3g against %.3g  %s'
                  % (dxs[-1], fine['MN2 quiet'], fine['MN2 rigid'], 'ok' if good else 'FAIL'))
-    fig.tight_layout()
-    fig.savefig('validation/quietBoundary.png')
-    lines.append('overall: %s' % ('PASS' if ok else 'FAIL'))
-    open('validation/result.txt', 'w').write('\n'.join(lines) + '\n')
-    print('\n'.join(lines))
-    return 0 if ok else 1
+    return sgfcase.finish(fig, [], lines, ok, 'validation/quietBoundary.png')
 
 
 if __name__ == '__main__':

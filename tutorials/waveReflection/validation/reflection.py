@@ -129,15 +129,7 @@ def main():
     ax[1].axhline(100 * GOAL, color='k', lw=0.8, ls=':')
     ax[2].set(xlabel='t [ms]', ylabel='velocity at mid-height [m/s] (P: v_y, S: v_x)',
               title='(c) the pulse passes mid-height: what comes back')
-    for a in ax:
-        a.grid(alpha=0.3, which='both')
-        a.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig('validation/waveReflection.png')
-    lines.append('overall: %s' % ('PASS' if ok else 'FAIL'))
-    open('validation/result.txt', 'w').write('\n'.join(lines) + '\n')
-    print('\n'.join(lines))
-    return 0 if ok else 1
+    return sgfcase.finish(fig, ax, lines, ok, 'validation/waveReflection.png', grid='both')
 
 
 if __name__ == '__main__':

@@ -1,0 +1,12 @@
+#!/bin/bash
+# The shakingColumn tutorial at dx = 1 m (one run of the whole 42 s Port Island record, a few
+# seconds): the hard case stays stable, the energy balance closes within 1 %, and the regression
+# guard of the surface PGA and of the first peak of the transfer function (frequency, height) holds.
+set -u
+. "$(dirname "$0")/caseTools.bash"
+c=$(scratchCase shakingColumn)
+trap 'rm -rf "$c"' EXIT
+cd "$c" || exit 1
+./Allrun -dx 1 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+grep -E "^1 |dx 1:|guard|overall" validation/result.txt
+grep -q "overall: PASS" validation/result.txt

@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""shakingColumn validation: an elastic layer H thick (Vs = sqrt(G/rho)) on a rigid base that moves with
+the processed Port Island H1 record, periodic in x: vertically propagating shear waves.
+
+Errors against references, reported apart:
+  - the layer's natural frequencies f_n = (2n - 1) Vs / (4H) (a uniform elastic layer on a rigid base;
+    Kramer 1996, §7.2): the peaks of the transfer function |A_surface(f)| / |A_base(f)| (Fourier
+    amplitudes of the absolute accelerations, smoothed over +-0.2 Hz) near f1 and f3, their relative
+    error;
+  - the energy balance (functionObjects/energyBalance): the error at the end relative to the largest
+    input work of the run (goal: within 1 %).
+Stability: the run ends (42 s), and its kinetic energy in the last 10 s stays below half its largest.
+Regression guard at the coarsest spacing (dx 1 m: tests/regression/shakingColumnCoarse.sh): the
+surface PGA, the f1 peak's frequency and amplification, within 0.1 % (deterministic runs).
+Writes validation/result.txt and validation/shakingColumn.png.   Usage: validate.py RUNS_FOLDER
+"""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
+import sgfcase  # noqa: E402
+
+GUARD = {1.0: {'PGA': 1.224223, 'f1': 3.857143, 'H1': 72.47682}}   # dx: {key: value} (./Allrun -dx 1)
+GUARD_TOL = 1e-3
+
+
+def spectrum(t, a, dt=0.005):
+    tu = np.arange(t[0], t[-1], dt)
+    au = np.interp(tu, t, a)
+    f = np.fft.rfftfreq(len(au), dt)
+    A = np.abs(np.fft.rfft(au)) * dt
+    w = max(1, int(round(0.2 / (f[1] - f[0]))))   # +-0.2 Hz moving average
+    k = np.ones(2 * w + 1) / (2 * w + 1)
+    return f, np.convolve(A, k, mode='same')
+
+
+def peak_near(f, h, f0):
+    band = (f > 0.6 * f0) & (f < 1.4 * f0)
+    k = np.argmax(np.where(band, h, 0))
+    return f[k], h[k]
+
+
+def seconds(run):
+    m = re.findall(r'ExecutionTime = ([0-9.]+) s', open(os.path.join(run, 'log.sphGeoFoam')).read())
+    return float(m[-1]) if m else float('nan')
+
+
+def main():
+    runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
+    dirs = sorted(glob.glob(os.path.join(runs, 'dx*')), key=lambda r: -float(r.split('dx')[-1]))
+    if not dirs:
+        print('no runs under %s: run ./Allrun first' % runs)
+        return 1
+    plt = sgfcase.pyplot()
+    fig, ax = plt.subplots(1, 3, figsize=(16, 4.6))
+    lines = ['# dx[m] particles | f1: SPH, theory, error | f3: SPH, theory, error | |H(f1)| | surface PGA [g] | '
+             'energy: input max [J/m], error at the end [% of it] | K at the end / max | cost [s]']
+    ok, measured = True, {}
+    for run in dirs:
+        dx = float(run.split('dx')[-1])
+        col = os.path.join(run, 'system/column')
+        H, G, rho = (sgfcase.entry(col, k) for k in ('H', 'G', 'rho'))
+        vs = np.sqrt(G / rho)
+        f1, f3 = vs / (4 * H), 3 * vs / (4 * H)
+        t, acc = sgfcase.read_probe(os.path.join(run, 'postProcessing/gauges/0/acceleration'))
+        b = sgfcase.read_dat(os.path.join(run, 'postProcessing/base/0/wallMotion.dat'))
+        fs, As = spectrum(t, acc[:, 0, 0])
+        fb, Ab = spectrum(b[:, 0], b[:, 7])
+        Hf = As / np.maximum(Ab, 1e-12 * Ab.max())
+        p1, h1 = peak_near(fs, Hf, f1)
+        p3, h3 = peak_near(fs, Hf, f3)
+        e = sgfcase.read_dat(os.path.join(run, 'postProcessing/balance/0/energyBalance.dat'))
+        inputMax = np.abs(e[:, 11]).max()
+        err_end = e[-1, 12] / inputMax
+        k_end = e[-1, 1] / e[:, 1].max()
+        pga = np.abs(acc[:, 0, 0]).max() / 9.80665
+        finished = abs(t[-1] - sgfcase.entry(col, 'endTime')) < 0.05
+        measured[dx] = {'PGA': pga, 'f1': p1, 'H1': h1}
+        lines.append('%g %d | %.3f %.3f %+.2f %% | %.3f %.3f %+.2f %% | %.2f | %.3f | %.4g %+.3f %% | %.2e | %.1f'
+                     % (dx, int(round(H / dx)) * 8, p1, f1, 100 * (p1 / f1 - 1), p3, f3, 100 * (p3 / f3 - 1), h1, pga,
+                        inputMax, 100 * err_end, k_end, seconds(run)))
+        late = e[:, 0] > e[-1, 0] - 10
+        bounded = e[late, 1].max() < 0.5 * e[:, 1].max()   # no growth once the shaking is over
+        good = finished and abs(err_end) <= 0.01 and bounded
+        ok &= good
+        lines.append('    dx %g: ran to the end %s; energy balance within 1 %% %s; kinetic energy in the last 10 s '
+                     'below half its largest (no growth) %s' % (dx, finished, abs(err_end) <= 0.01, bounded))
+        for key, v in measured[dx].items():
+            sgfcase.regression('%s_dx%g' % (key, dx), v)
+        ax[1].semilogy(fs, Hf, lw=1, label='SPH, dx %g m' % dx)
+        if run == dirs[-1]:
+            ax[0].plot(b[:, 0], b[:, 7] / 9.80665, 'k', lw=0.6, label='base (the processed record)')
+            ax[0].plot(t, acc[:, 0, 0] / 9.80665, 'C3', lw=0.6, alpha=0.8, label='surface (dx %g m)' % dx)
+            for k, name in ((1, 'kinetic'), (2, 'elastic'), (11, 'input work'), (8, 'viscous dissipation'),
+                            (12, 'balance error')):
+                ax[2].plot(e[:, 0], e[:, k], lw=1, label=name)
+            # the closed form with 2 % damping: |1 / cos(2 pi f H / (Vs (1 + i xi)))|
+            ff = np.linspace(0.05, 25, 2000)
+            ax[1].semilogy(ff, np.abs(1 / np.cos(2 * np.pi * ff * H / (vs * (1 + 0.02j)))), 'k:', lw=1,
+                           label='1-D elastic layer, 2 % damping')
+    for key, stored in GUARD.get(float(dirs[0].split('dx')[-1]), {}).items():
+        v = measured[float(dirs[0].split('dx')[-1])][key]
+        good = abs(v / stored - 1) <= GUARD_TOL
+        ok &= good
+        lines.append('guard %s: %.6g (stored %.6g)  %s' % (key, v, stored, 'ok' if good else 'FAIL'))
+    ax[0].set(xlabel='t [s]', ylabel='acceleration [g]', title='(a) base and surface', xlim=(0, 42))
+    ax[1].set(xlabel='f [Hz]', ylabel='|A_surface / A_base|', title='(b) transfer function', xlim=(0, 20),
+              ylim=(0.05, 100))
+    ax[2].set(xlabel='t [s]', ylabel='energy [J/m]', title='(c) energy balance (finest)')
+    return sgfcase.finish(fig, ax, lines, ok, 'validation/shakingColumn.png')
+
+
+if __name__ == '__main__':
+    sys.exit(main())
