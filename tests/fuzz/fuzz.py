@@ -156,9 +156,9 @@ def discover():
         files = {}
         for sub in ('system', 'constant'):
             if (r / sub).is_dir():
-                for f in sorted((r / sub).iterdir()):
-                    if f.is_file():
-                        files[f'{sub}/{f.name}'] = f
+                for f in sorted((r / sub).rglob('*')):  # data in sub-folders too (constant/motions)
+                    if f.is_file() and 'polyMesh' not in f.parts:
+                        files[f.relative_to(r).as_posix()] = f
         if not files:
             continue
         kind = 'sph' if ('system/controlDict' in files and 'constant/cloudProperties' in files) else (
