@@ -56,7 +56,9 @@ void SphCloud::measureStartScales() {
 }
 
 double SphCloud::fastestWall() {
+    // the walls' particles so far, and what an incoming wave gives the soil (a quiet base's)
     for (std::size_t k = 0; k < f_.nWall; ++k) wallSpeedMax_ = std::max(wallSpeedMax_, mag(f_.v[f_.nSoil + k]));
+    wallSpeedMax_ = std::max(wallSpeedMax_, tractions_.incomingSpeed());
     return wallSpeedMax_;
 }
 

@@ -10,14 +10,14 @@ trap 'rm -rf "$c"' EXIT
 cd "$c" || exit 1
 setEntry system/column dx 1
 setParticles > log.setParticles 2>&1 || { cat log.setParticles; exit 1; }
-cp constant/cloudProperties cloudProperties.good
+cp constant/base base.good   # the base's entry (constant/cloudProperties includes it)
 before=$(find . -path ./log.sphGeoFoam -prune -o -print | sort)
 fail=0
 try() {  # try SED-EXPRESSION "EXPECTED TEXT"
-    cp cloudProperties.good constant/cloudProperties
-    sed -i "$1" constant/cloudProperties
+    cp base.good constant/base
+    sed -i "$1" constant/base
     if sphGeoFoam > log.sphGeoFoam 2>&1; then echo "FAIL: accepted ($1)"; fail=1; return; fi
-    grep -q "cloudProperties:[0-9]*" log.sphGeoFoam && grep -qF -- "$2" log.sphGeoFoam ||
+    grep -q "constant/base:[0-9]*" log.sphGeoFoam && grep -qF -- "$2" log.sphGeoFoam ||
         { echo "FAIL: no file:line or no '$2' for ($1):"; cat log.sphGeoFoam; fail=1; return; }
     echo "refused ($1): $(grep -A1 'FATAL' log.sphGeoFoam | tail -1)"
     after=$(find . -path ./log.sphGeoFoam -prune -o -print | sort)

@@ -1,5 +1,7 @@
 #include "cloud/tractions/SoilTractions.H"
 
+#include <algorithm>
+
 namespace sgf {
 
 void SoilTractions::add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f,
@@ -14,6 +16,12 @@ std::vector<std::string> SoilTractions::notes() const {
     for (const auto& m : models_)
         for (auto& line : m->notes()) all.push_back(std::move(line));
     return all;
+}
+
+double SoilTractions::incomingSpeed() const {
+    double u = 0;
+    for (const auto& m : models_) u = std::max(u, m->incomingSpeed());
+    return u;
 }
 
 void SoilTractions::rebuild(const ParticleFields& f, double pad) {

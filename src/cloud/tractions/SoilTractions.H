@@ -27,6 +27,8 @@ public:
     bool empty() const { return models_.empty(); }
     std::size_t size() const { return models_.size(); }
     std::vector<std::string> notes() const;
+    /// The largest BoundaryModel::incomingSpeed of the boundaries (0: none carries a motion).
+    double incomingSpeed() const;
     /// The candidates of each boundary: soil within its reach plus `pad`.
     void rebuild(const ParticleFields& f, double pad);
 

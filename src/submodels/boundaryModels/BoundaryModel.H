@@ -145,6 +145,8 @@ public:
     /// Of that acceleration, the part a prescribed incoming motion drives (zero for none): the
     /// power m a_in . v is the energy the boundary puts in, the rest is what it absorbs.
     virtual Vec3 soilInputAcceleration(const SoilParticle& s, double t) const { return {}; }
+    /// The largest speed an incoming motion gives the soil it loads (the run guards' bound); 0 for none.
+    virtual double incomingSpeed() const { return 0; }
 
 protected:
     /// The `normal` entry made unit length (an error naming it when it is zero).

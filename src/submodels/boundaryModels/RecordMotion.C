@@ -130,6 +130,7 @@ RecordMotion::RecordMotion(const Dictionary& d) {
         pgv = std::max(pgv, std::abs(v_[k]));
         pgd = std::max(pgd, std::abs(d_[k]));
     }
+    pgv_ = pgv;
     description_ = type + " " + rec.name + " from " + formatNumber(t0_, 6) + " to " + formatNumber(tEnd_, 6) +
         " s, processing: " + processing.describe() + "; peaks " + formatNumber(pga / standardGravity, 4) + " g, " +
         formatNumber(pgv, 4) + " m/s, " + formatNumber(pgd, 4) + " m; left at the end " + formatNumber(v_.back(), 3) +

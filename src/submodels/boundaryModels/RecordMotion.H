@@ -73,6 +73,8 @@ public:
     Vec3 velocityAt(double t) const;
     Vec3 displacementAt(double t) const;
     double endTime() const { return tEnd_; }
+    /// The largest |velocity| of the motion [m/s].
+    double peakVelocity() const { return pgv_; }
     /// One line for the solver's banner: the record, its processing, its peaks and drift.
     std::string describe() const;
 
@@ -80,6 +82,7 @@ private:
     double scalarAt(const std::vector<double>& y, double t) const;
     Vec3 dir_;
     double t0_ = 0, step_ = 0, tEnd_ = 0; ///< model start, model step, model end [s]
+    double pgv_ = 0;
     std::vector<double> a_, v_, d_; ///< model acceleration [m/s^2], velocity, displacement at the samples
     std::string description_;
 };

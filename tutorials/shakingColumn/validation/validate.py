@@ -52,7 +52,7 @@ def seconds(run):
 
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
-    dirs = sorted(glob.glob(os.path.join(runs, 'dx*')), key=lambda r: -float(r.split('dx')[-1]))
+    dirs = sorted(glob.glob(os.path.join(runs, 'rigid-dx*')), key=lambda r: -float(r.split('dx')[-1]))
     if not dirs:
         print('no runs under %s: run ./Allrun first' % runs)
         return 1

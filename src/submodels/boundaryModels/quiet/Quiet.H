@@ -56,6 +56,8 @@ public:
     Vec3 soilAcceleration(const SoilParticle& s, double t) const override;
     Vec3 soilInputAcceleration(const SoilParticle& s, double t) const override;
     std::vector<std::string> notes() const override;
+    /// A free surface above moves at up to twice the incoming wave's speed.
+    double incomingSpeed() const override { return incoming_ ? 2 * incoming_->peakVelocity() : 0.0; }
     void checkSoil(const std::vector<Vec3>& x, std::size_t nSoil, double reach, const Dictionary& d) const override;
 
 private:
