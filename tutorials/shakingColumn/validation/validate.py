@@ -12,7 +12,9 @@ Errors against references, reported apart:
 Stability: the run ends (42 s), and its kinetic energy in the last 10 s stays below half its largest.
 Regression guard at the coarsest spacing (dx 1 m: tests/regression/shakingColumnCoarse.sh): the
 surface PGA, the f1 peak's frequency and amplification, within 0.1 % (deterministic runs).
-Writes validation/result.txt and validation/shakingColumn.png.   Usage: validate.py RUNS_FOLDER
+Writes validation/result.txt and validation/shakingColumn.png; for the sine-sweep runs (./Allrun -sineSweep)
+validation/result_sineSweep.txt and validation/shakingColumn_sineSweep.png, without the guard.
+Usage: validate.py RUNS_FOLDER [rigid|sweep]
 """
 import glob
 import os
@@ -52,7 +54,8 @@ def seconds(run):
 
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
-    dirs = sorted(glob.glob(os.path.join(runs, 'rigid-dx*')), key=lambda r: -float(r.split('dx')[-1]))
+    mode = sys.argv[2] if len(sys.argv) > 2 else 'rigid'
+    dirs = sorted(glob.glob(os.path.join(runs, mode + '-dx*')), key=lambda r: -float(r.split('dx')[-1]))
     if not dirs:
         print('no runs under %s: run ./Allrun first' % runs)
         return 1
@@ -87,7 +90,7 @@ def main():
         late = e[:, 0] > e[-1, 0] - 10
         bounded = e[late, 1].max() < 0.5 * e[:, 1].max()   # no growth once the shaking is over
         good = finished and abs(err_end) <= 0.01 and bounded
-        ok &= good
+        ok &= good or mode != 'rigid'   # the sweep's run is reported (README), the record's judged
         lines.append('    dx %g: ran to the end %s; energy balance within 1 %% %s; kinetic energy in the last 10 s '
                      'below half its largest (no growth) %s' % (dx, finished, abs(err_end) <= 0.01, bounded))
         for key, v in measured[dx].items():
@@ -103,16 +106,17 @@ def main():
             ff = np.linspace(0.05, 25, 2000)
             ax[1].semilogy(ff, np.abs(1 / np.cos(2 * np.pi * ff * H / (vs * (1 + 0.02j)))), 'k:', lw=1,
                            label='1-D elastic layer, 2 % damping')
-    for key, stored in GUARD.get(float(dirs[0].split('dx')[-1]), {}).items():
+    for key, stored in (GUARD if mode == 'rigid' else {}).get(float(dirs[0].split('dx')[-1]), {}).items():
         v = measured[float(dirs[0].split('dx')[-1])][key]
         good = abs(v / stored - 1) <= GUARD_TOL
         ok &= good
         lines.append('guard %s: %.6g (stored %.6g)  %s' % (key, v, stored, 'ok' if good else 'FAIL'))
-    ax[0].set(xlabel='t [s]', ylabel='acceleration [g]', title='(a) base and surface', xlim=(0, 42))
+    ax[0].set(xlabel='t [s]', ylabel='acceleration [g]', title='(a) base and surface (%s)' % mode, xlim=(0, 42))
     ax[1].set(xlabel='f [Hz]', ylabel='|A_surface / A_base|', title='(b) transfer function', xlim=(0, 20),
               ylim=(0.05, 100))
     ax[2].set(xlabel='t [s]', ylabel='energy [J/m]', title='(c) energy balance (finest)')
-    return sgfcase.finish(fig, ax, lines, ok, 'validation/shakingColumn.png')
+    tail = '' if mode == 'rigid' else '_sineSweep'
+    return sgfcase.finish(fig, ax, lines, ok, 'validation/shakingColumn%s.png' % tail, 'validation/result%s.txt' % tail)
 
 
 if __name__ == '__main__':
