@@ -72,6 +72,7 @@ Usage (system/probeHistoriesDict)
     | kernel               | { type cubicSpline; } or wendlandC2      | cubicSpline         |
     | particleSpacing      | overrides cloudProperties' spacing       | from cloudProperties|
     | writePrecision       | significant digits written               | controlDict's, or 6 |
+    | relativeTo           | a wall of constant/cloudProperties: U, displacement, acceleration (and their _x _y _z) less its prescribed motion (WallMotion.H) | none |
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
 #include "core/primitives/Vec3.H"
@@ -103,6 +104,7 @@ struct ProbeHistoriesSettings {
     std::string kernel = "cubicSpline";
     double particleSpacing = 0; ///< 0: from uniform/lagrangian/<cloud>/cloudProperties
     int writePrecision = 0; ///< 0: controlDict's writePrecision, or 6
+    std::string relativeTo; ///< a wall: U, displacement, acceleration less its prescribed motion
 };
 
 /// Read and check a probeHistoriesDict (InputErrors name file:line:keyword).
@@ -130,6 +132,10 @@ struct ProbeHistoriesResult {
     std::filesystem::path outputDir; ///< set when written
     std::vector<std::filesystem::path> files;
 };
+
+/// With s.relativeTo: U, displacement and acceleration (and their _x, _y, _z) of r less the wall's
+/// prescribed motion, read from caseDir/constant/cloudProperties (ProbeHistoriesRelative.C).
+void subtractWallMotion(const std::filesystem::path& caseDir, const ProbeHistoriesSettings& s, ProbeHistoriesResult& r);
 
 struct ProbeHistoriesOptions {
     std::string timeRange; ///< -time RANGE ("" = all)

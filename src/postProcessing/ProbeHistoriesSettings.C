@@ -22,7 +22,7 @@ ProbeSpec::Type probeType(const Dictionary& d, const std::string& key) {
 
 ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
     d.checkKeywords({"fields", "cloud", "probes", "probeLocations", "mode", "smoothingLengthRatio", "maxDistance",
-                     "kernel", "particleSpacing", "writePrecision"});
+                     "kernel", "particleSpacing", "writePrecision", "relativeTo"});
     ProbeHistoriesSettings s;
     s.cloud = d.getOrDefault<std::string>("cloud", "soil");
 
@@ -44,6 +44,15 @@ ProbeHistoriesSettings readProbeHistoriesSettings(const Dictionary& d) {
     if (d.found("particleSpacing")) {
         s.particleSpacing = d.get<double>("particleSpacing");
         if (!(s.particleSpacing > 0)) d.error("particleSpacing", "expected a positive spacing");
+    }
+    if (d.found("relativeTo")) {
+        s.relativeTo = d.get<std::string>("relativeTo");
+        for (const auto& f : s.fields)
+            if (f == "U_mag" || f == "displacement_mag" || f == "acceleration_mag")
+                d.error("relativeTo",
+                        "field " + f +
+                            " with relativeTo: the magnitude of a relative vector is "
+                            "not taken here; ask for the vector and take its magnitude");
     }
     if (d.found("writePrecision")) {
         s.writePrecision = d.get<int>("writePrecision");
