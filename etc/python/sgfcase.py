@@ -196,6 +196,42 @@ def pyplot():
     return plt
 
 
+def runs_by_spacing(runs, prefix):
+    """The run folders runs/<prefix>dx<spacing>, coarsest first: [(dx, path), ...]."""
+    import glob
+    found = [(float(p.rsplit('dx', 1)[1]), p) for p in glob.glob(os.path.join(runs, prefix + 'dx*'))]
+    return sorted(found, reverse=True)
+
+
+ENERGY_COLUMNS = ('Time K E_el W_walls W_loads W_gravity W_quietIn D_quiet D_viscous W_stress D_plastic input '
+                  'error relError').split()   # functionObjects/energyBalance's energyBalance.dat
+
+
+def energy_balance(run, name='balance'):
+    """The energyBalance table of a run as a dict of columns (ENERGY_COLUMNS), and the balance error at
+    the last written row relative to the largest input work of the run (relError: the function object
+    tracks that largest input at every step, not only at the written rows)."""
+    d = read_dat(os.path.join(run, 'postProcessing', name, '0', 'energyBalance.dat'))
+    cols = {k: d[:, i] for i, k in enumerate(ENERGY_COLUMNS)}
+    return cols, float(cols['relError'][-1])
+
+
+def energy_balance_lines(paths, goal=0.01):
+    """One line per run with an energyBalance table (input, quiet, viscous, the error at the end), and a
+    last line with the largest error against the goal (reported: not a guard)."""
+    lines, worst = [], 0.0
+    for path in paths:
+        if not os.path.exists(os.path.join(path, 'postProcessing', 'balance', '0', 'energyBalance.dat')):
+            continue
+        c, err = energy_balance(path)
+        worst = max(worst, abs(err))
+        lines.append('energy balance %s: input %.4g J/m, quiet %.4g, viscous %.4g, error %.3g %% of the input'
+                     % (os.path.basename(path), c['input'][-1], c['D_quiet'][-1], c['D_viscous'][-1], 100 * err))
+    lines.append('energy balance: largest error %.3g %% of the input work (goal <= %g %%: %s)'
+                 % (100 * worst, 100 * goal, 'met' if worst <= goal else 'not met'))
+    return lines
+
+
 def finish(fig, axes, lines, ok, png, result='validation/result.txt', grid='major'):
     """The end of a validation: grid and legend on every axis, the figure saved to png, the line
     'overall: PASS|FAIL' appended, the lines written to result and printed; returns the exit status."""

@@ -318,17 +318,4 @@ SoilTractions::StateOf SphCloud::soilState() const {
     };
 }
 
-SoilTractions::Power SphCloud::boundaryPower() const {
-    if (tractions_.empty()) return {};
-    const auto own = [this](std::size_t i) { // the state as it is now (not the packed one)
-        SoilParticle s;
-        s.x = f_.x[i];
-        s.v = f_.v[i];
-        s.cp = soundSpeed_[f_.material[i]];
-        s.cs = shearSpeed_[f_.material[i]];
-        return s;
-    };
-    return tractions_.power(f_, own, walls_.clock());
-}
-
 } // namespace sgf

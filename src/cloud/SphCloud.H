@@ -176,8 +176,6 @@ public:
         n.insert(n.end(), t.begin(), t.end());
         return n;
     }
-    /// The power the soil-loading boundaries (quiet) exchange with the soil now (SoilTractions.H).
-    SoilTractions::Power boundaryPower() const;
     /// The energies of the soil now and the powers that change them at the last rate evaluation
     /// (its velocities, densities and stresses: EnergyPowers.C; functionObjects/energyBalance).
     /// The viscous power costs one more pass of the momentum sums without the viscosity, into a

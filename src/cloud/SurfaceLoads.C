@@ -47,6 +47,12 @@ double SurfaceLoads::History::at(double time) const {
     return (1 - w) * f[k - 1] + w * f[k];
 }
 
+std::vector<double> SurfaceLoads::factors(double t) const {
+    std::vector<double> f{1.0}; // [0]: a constant load; [h + 1]: history h's factor at t
+    for (const History& h : histories_) f.push_back(h.at(t));
+    return f;
+}
+
 SurfaceLoads::SurfaceLoads(const Dictionary& d, const ParticleFields& f, double dx, int dim) {
     for (const auto& name : d.keys()) {
         if (!d.isDict(name)) d.error(name, "expected a load sub-dictionary '" + name + " { type pressure; ... }'");
@@ -95,20 +101,20 @@ SurfaceLoads::SurfaceLoads(const Dictionary& d, const ParticleFields& f, double 
 }
 
 void SurfaceLoads::addTo(ParticleFields& f, double t) const {
+    const std::vector<double> factor = factors(t);
     if (!histories_.empty() && lastTime_ >= 0 && t > lastTime_) timedWork_ += (t - lastTime_) * power(f.v, t);
     lastTime_ = t;
     for (std::size_t k = 0; k < particle_.size(); ++k) {
         const std::size_t i = particle_[k];
-        const double factor = history_[k] < 0 ? 1.0 : histories_[static_cast<std::size_t>(history_[k])].at(t);
-        f.dvdt[i] += (factor / f.m[i]) * force_[k];
+        f.dvdt[i] += (factor[static_cast<std::size_t>(history_[k] + 1)] / f.m[i]) * force_[k];
     }
 }
 
 double SurfaceLoads::power(const std::vector<Vec3>& v, double t) const {
+    const std::vector<double> factor = factors(t);
     double p = 0;
     for (std::size_t k = 0; k < particle_.size(); ++k) {
-        const double factor = history_[k] < 0 ? 1.0 : histories_[static_cast<std::size_t>(history_[k])].at(t);
-        p += factor * dot(force_[k], v[particle_[k]]);
+        p += factor[static_cast<std::size_t>(history_[k] + 1)] * dot(force_[k], v[particle_[k]]);
     }
     return p;
 }
@@ -121,9 +127,10 @@ double SurfaceLoads::work(const ParticleFields& f) const {
 }
 
 Vec3 SurfaceLoads::force(double t) const {
+    const std::vector<double> factor = factors(t);
     Vec3 F;
     for (std::size_t k = 0; k < particle_.size(); ++k)
-        F += (history_[k] < 0 ? 1.0 : histories_[static_cast<std::size_t>(history_[k])].at(t)) * force_[k];
+        F += factor[static_cast<std::size_t>(history_[k] + 1)] * force_[k];
     return F;
 }
 

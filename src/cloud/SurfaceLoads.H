@@ -67,6 +67,8 @@ private:
     std::vector<std::size_t> particle_;
     std::vector<Vec3> force_;
     std::vector<int> history_; ///< per particle: index into histories_, or -1
+    /// Each history's factor at t once per call, after 1 for the constant loads (history_ + 1 indexes it).
+    std::vector<double> factors(double t) const;
     std::vector<History> histories_;
     std::vector<std::string> notes_;
     mutable double timedWork_ = 0, lastTime_ = -1;

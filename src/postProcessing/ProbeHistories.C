@@ -431,7 +431,7 @@ ProbeHistoriesResult Runner::run() {
     }
 
     checkPointProbes();
-    subtractWallMotion(caseDir_, s_, r_);
+    subtractWallMotion(caseDir_, dict_, s_, r_);
     if (opt_.write) {
         const int prec = s_.writePrecision > 0 ? s_.writePrecision : casePrecision(caseDir_);
         r_.outputDir = caseDir_ / "postProcessing" / "probeHistories" / r_.timeNames.front();

@@ -135,7 +135,9 @@ struct ProbeHistoriesResult {
 
 /// With s.relativeTo: U, displacement and acceleration (and their _x, _y, _z) of r less the wall's
 /// prescribed motion, read from caseDir/constant/cloudProperties (ProbeHistoriesRelative.C).
-void subtractWallMotion(const std::filesystem::path& caseDir, const ProbeHistoriesSettings& s, ProbeHistoriesResult& r);
+/// Errors name `dict` (the probeHistoriesDict), its line and the keyword.
+void subtractWallMotion(const std::filesystem::path& caseDir, const Dictionary& dict, const ProbeHistoriesSettings& s,
+                        ProbeHistoriesResult& r);
 
 struct ProbeHistoriesOptions {
     std::string timeRange; ///< -time RANGE ("" = all)

@@ -1,29 +1,31 @@
 // probeHistories: U, displacement and acceleration relative to a wall's prescribed motion
 // (`relativeTo WALL`; WallMotion.H), as particleProbes' relativeTo gives them live.
 #include "postProcessing/ProbeHistories.H"
-#include "core/error/Error.H"
 #include "submodels/boundaryModels/WallMotion.H"
 
 #include <cstdlib>
 
 namespace sgf {
 
-void subtractWallMotion(const std::filesystem::path& caseDir, const ProbeHistoriesSettings& s,
+void subtractWallMotion(const std::filesystem::path& caseDir, const Dictionary& dict, const ProbeHistoriesSettings& s,
                         ProbeHistoriesResult& r) {
     if (s.relativeTo.empty()) return;
     const auto file = caseDir / "constant" / "cloudProperties";
     if (!std::filesystem::exists(file))
-        throw InputError("probeHistoriesDict: relativeTo " + s.relativeTo + ": no " + file.string() +
-                         " to read the wall's motion from");
+        dict.error("relativeTo", "no " + file.string() + " to read the motion of wall '" + s.relativeTo + "' from");
     const Dictionary props = Dictionary::fromFile(file);
     const Dictionary* b = props.findDict("boundaries");
-    if (!b || !b->isDict(s.relativeTo))
-        throw InputError("probeHistoriesDict: relativeTo " + s.relativeTo + ": no boundary '" + s.relativeTo + "' in " +
-                         file.string());
+    if (!b || !b->isDict(s.relativeTo)) {
+        std::string walls;
+        for (const auto& k : b ? b->keys() : std::vector<std::string>{})
+            if (b->isDict(k)) walls += " " + k;
+        dict.error("relativeTo",
+                   "no boundary '" + s.relativeTo + "' in " + file.string() +
+                       "; its boundaries:" + (walls.empty() ? " none" : walls));
+    }
     const WallMotion motion(b->subDict(s.relativeTo));
     if (motion.rotates())
-        throw InputError("probeHistoriesDict: relativeTo " + s.relativeTo +
-                         ": the wall rotates; motion relative to it is not a translation");
+        dict.error("relativeTo", "wall '" + s.relativeTo + "' rotates: motion relative to it is not a translation");
     for (auto& f : r.fields) {
         const auto us = f.field.rfind('_');
         const std::string base = us == std::string::npos ? f.field : f.field.substr(0, us);

@@ -1,6 +1,7 @@
 #include "seismic/AccelerationRecord.H"
 #include "core/error/Error.H"
 #include "core/primitives/FormatNumber.H"
+#include "seismic/LineNumbers.H"
 
 #include <algorithm>
 #include <cmath>
@@ -11,25 +12,6 @@
 namespace sgf {
 
 namespace {
-
-/// The numbers of a line (separated by spaces, tabs or commas); false at a token that is not one.
-bool numbersOf(const std::string& line, std::vector<double>& out, std::string& bad) {
-    out.clear();
-    std::string s = line;
-    std::replace(s.begin(), s.end(), ',', ' ');
-    std::istringstream in(s);
-    std::string tok;
-    while (in >> tok) {
-        char* end = nullptr;
-        const double v = std::strtod(tok.c_str(), &end);
-        if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) {
-            bad = tok;
-            return false;
-        }
-        out.push_back(v);
-    }
-    return true;
-}
 
 bool isAt2Header(const std::string& line) { return line.find("NPTS") != std::string::npos; }
 
@@ -77,7 +59,7 @@ AccelerationRecord AccelerationRecord::read(const std::filesystem::path& file, d
         const std::string& l = lines[k];
         const auto p = l.find_first_not_of(" \t\r");
         if (p == std::string::npos || l[p] == '#') continue;
-        if (!numbersOf(l, nums, bad))
+        if (!lineNumbers(l, ",", nums, bad))
             throw InputError(where + std::to_string(k + 1) + ": '" + bad +
                              "' is not a number (expected the acceleration" +
                              (at2 ? "s" : ", or time and acceleration") + ")");

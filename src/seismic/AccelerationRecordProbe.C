@@ -1,6 +1,7 @@
 #include "core/error/Error.H"
 #include "core/primitives/FormatNumber.H"
 #include "seismic/AccelerationRecord.H"
+#include "seismic/LineNumbers.H"
 
 #include <algorithm>
 #include <cmath>
@@ -10,25 +11,6 @@
 
 namespace sgf {
 
-namespace {
-
-/// The numbers of a probe line with its brackets taken as spaces; false at a token that is not one.
-bool probeNumbers(std::string line, std::vector<double>& out) {
-    out.clear();
-    for (char& c : line)
-        if (c == '(' || c == ')') c = ' ';
-    std::istringstream in(line);
-    for (std::string tok; in >> tok;) {
-        char* end = nullptr;
-        const double v = std::strtod(tok.c_str(), &end);
-        if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) return false;
-        out.push_back(v);
-    }
-    return true;
-}
-
-} // namespace
-
 AccelerationRecord AccelerationRecord::readProbe(const std::filesystem::path& file, int column, double dt,
                                                  const std::string& units) {
     if (units != "g" && units != "SI")
@@ -37,13 +19,15 @@ AccelerationRecord AccelerationRecord::readProbe(const std::filesystem::path& fi
     std::ifstream in(file);
     if (!in) throw InputError(file.string() + ": cannot open the probe file");
     std::vector<double> t, v, nums;
+    std::string bad;
     std::size_t lineNo = 0;
     for (std::string line; std::getline(in, line);) {
         ++lineNo;
         if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
             continue;
         const std::string where = file.string() + ":" + std::to_string(lineNo) + ": ";
-        if (!probeNumbers(line, nums)) throw InputError(where + "expected a time and numbers: '" + line + "'");
+        if (!lineNumbers(line, "()", nums, bad))
+            throw InputError(where + "'" + bad + "' is not a number (expected a time and the probes' values)");
         if (nums.size() < static_cast<std::size_t>(column) + 1)
             throw InputError(where + "column " + std::to_string(column) + " asked for, the line has " +
                              std::to_string(nums.size() - 1) + " after the time");

@@ -66,10 +66,4 @@ Vec3 SoilTractions::force(const ParticleFields& f, const StateOf& state, double 
     return F;
 }
 
-std::size_t SoilTractions::nLoaded(std::size_t b, const ParticleFields& f) const {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < f.nSoil; ++i) n += models_[b]->soilDistance(f.x[i]) < models_[b]->soilReach();
-    return n;
-}
-
 } // namespace sgf

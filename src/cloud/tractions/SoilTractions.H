@@ -25,7 +25,6 @@ public:
     /// A boundary model that loads soil (entry d of `boundaries`): checked against the soil.
     void add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f, double reach);
     bool empty() const { return models_.empty(); }
-    std::size_t size() const { return models_.size(); }
     std::vector<std::string> notes() const;
     /// The largest BoundaryModel::incomingSpeed of the boundaries (0: none carries a motion).
     double incomingSpeed() const;
@@ -44,8 +43,6 @@ public:
     Power power(const ParticleFields& f, const StateOf& state, double t) const;
     /// Their total force on the soil now, sum m a.
     Vec3 force(const ParticleFields& f, const StateOf& state, double t) const;
-    /// Soil particles within reach of boundary b now (for tests and the banner).
-    std::size_t nLoaded(std::size_t b, const ParticleFields& f) const;
 
 private:
     std::vector<std::unique_ptr<BoundaryModel>> models_;

@@ -11,7 +11,6 @@ what the base absorbs and what the viscosity dissipates; error at the end relati
 Regression guard at dx 1 m: the RMS error and the surface's peak velocity, within 0.1 %.
 Writes validation/result_quietBase.txt and validation/quietBase.png.   Usage: quietBase.py RUNS_FOLDER
 """
-import glob
 import os
 import sys
 
@@ -27,7 +26,7 @@ GUARD_TOL = 1e-3
 
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
-    dirs = sorted(glob.glob(os.path.join(runs, 'quiet-dx*')), key=lambda r: -float(r.split('dx')[-1]))
+    dirs = [path for _, path in sgfcase.runs_by_spacing(runs, 'quiet-')]
     if not dirs:
         print('no runs under %s: run ./Allrun -quietBase first' % runs)
         return 1
@@ -46,12 +45,11 @@ def main():
         ref = np.interp(t - delay, o[:, 0], o[:, 2], left=0.0)
         u = U[:, 0, 0]
         err = float(np.sqrt(np.mean((u - ref) ** 2)) / np.abs(ref).max())
-        e = sgfcase.read_dat(os.path.join(run, 'postProcessing/balance/0/energyBalance.dat'))
-        inputMax = np.abs(e[:, 11]).max()
-        balance = e[-1, 12] / inputMax
+        e, balance = sgfcase.energy_balance(run)
+        inputMax = np.abs(e['input']).max()
         measured[dx] = {'rms': err, 'peak': float(np.abs(u).max())}
-        lines.append('%g | %.4f %.4f | %.4g %.4g %.4g %+.3f %%' % (dx, err, np.abs(u).max(), inputMax, e[-1, 7],
-                                                                 e[-1, 8], 100 * balance))
+        lines.append('%g | %.4f %.4f | %.4g %.4g %.4g %+.3f %%' % (dx, err, np.abs(u).max(), inputMax, e['D_quiet'][-1],
+                                                                 e['D_viscous'][-1], 100 * balance))
         for key, v in measured[dx].items():
             sgfcase.regression('quietBase_%s_dx%g' % (key, dx), v)
         ax[0].plot(t, u, lw=0.8, label='surface, dx %g m' % dx)

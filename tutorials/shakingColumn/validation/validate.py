@@ -16,7 +16,6 @@ Writes validation/result.txt and validation/shakingColumn.png; for the sine-swee
 validation/result_sineSweep.txt and validation/shakingColumn_sineSweep.png, without the guard.
 Usage: validate.py RUNS_FOLDER [rigid|sweep]
 """
-import glob
 import os
 import re
 import sys
@@ -55,7 +54,7 @@ def seconds(run):
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
     mode = sys.argv[2] if len(sys.argv) > 2 else 'rigid'
-    dirs = sorted(glob.glob(os.path.join(runs, mode + '-dx*')), key=lambda r: -float(r.split('dx')[-1]))
+    dirs = [path for _, path in sgfcase.runs_by_spacing(runs, mode + '-')]
     if not dirs:
         print('no runs under %s: run ./Allrun first' % runs)
         return 1
@@ -77,18 +76,17 @@ def main():
         Hf = As / np.maximum(Ab, 1e-12 * Ab.max())
         p1, h1 = peak_near(fs, Hf, f1)
         p3, h3 = peak_near(fs, Hf, f3)
-        e = sgfcase.read_dat(os.path.join(run, 'postProcessing/balance/0/energyBalance.dat'))
-        inputMax = np.abs(e[:, 11]).max()
-        err_end = e[-1, 12] / inputMax
-        k_end = e[-1, 1] / e[:, 1].max()
+        e, err_end = sgfcase.energy_balance(run)
+        inputMax = np.abs(e['input']).max()
+        k_end = e['K'][-1] / e['K'].max()
         pga = np.abs(acc[:, 0, 0]).max() / 9.80665
         finished = abs(t[-1] - sgfcase.entry(col, 'endTime')) < 0.05
         measured[dx] = {'PGA': pga, 'f1': p1, 'H1': h1}
         lines.append('%g %d | %.3f %.3f %+.2f %% | %.3f %.3f %+.2f %% | %.2f | %.3f | %.4g %+.3f %% | %.2e | %.1f'
                      % (dx, int(round(H / dx)) * 8, p1, f1, 100 * (p1 / f1 - 1), p3, f3, 100 * (p3 / f3 - 1), h1, pga,
                         inputMax, 100 * err_end, k_end, seconds(run)))
-        late = e[:, 0] > e[-1, 0] - 10
-        bounded = e[late, 1].max() < 0.5 * e[:, 1].max()   # no growth once the shaking is over
+        late = e['Time'] > e['Time'][-1] - 10
+        bounded = e['K'][late].max() < 0.5 * e['K'].max()   # no growth once the shaking is over
         good = finished and abs(err_end) <= 0.01 and bounded
         ok &= good or mode != 'rigid'   # the sweep's run is reported (README), the record's judged
         lines.append('    dx %g: ran to the end %s; energy balance within 1 %% %s; kinetic energy in the last 10 s '
@@ -99,9 +97,9 @@ def main():
         if run == dirs[-1]:
             ax[0].plot(b[:, 0], b[:, 7] / 9.80665, 'k', lw=0.6, label='base (the processed record)')
             ax[0].plot(t, acc[:, 0, 0] / 9.80665, 'C3', lw=0.6, alpha=0.8, label='surface (dx %g m)' % dx)
-            for k, name in ((1, 'kinetic'), (2, 'elastic'), (11, 'input work'), (8, 'viscous dissipation'),
-                            (12, 'balance error')):
-                ax[2].plot(e[:, 0], e[:, k], lw=1, label=name)
+            for k, name in (('K', 'kinetic'), ('E_el', 'elastic'), ('input', 'input work'),
+                            ('D_viscous', 'viscous dissipation'), ('error', 'balance error')):
+                ax[2].plot(e['Time'], e[k], lw=1, label=name)
             # the closed form with 2 % damping: |1 / cos(2 pi f H / (Vs (1 + i xi)))|
             ff = np.linspace(0.05, 25, 2000)
             ax[1].semilogy(ff, np.abs(1 / np.cos(2 * np.pi * ff * H / (vs * (1 + 0.02j)))), 'k:', lw=1,

@@ -102,18 +102,8 @@ def main():
                 comp = 1 if wave == 'P' else 0
                 ax[2].plot(1e3 * t, v[:, 0, comp], col, alpha=alpha, ls='-' if wave == 'P' else '--',
                            label='%s, %s base (dx %g m)' % (wave, base, fine))
-    # the energy balance of every run (functionObjects/energyBalance): the error at the end, of the input work
-    worst = 0.0
-    for path in sorted(glob.glob(os.path.join(runs, '*-dx*'))):
-        f = os.path.join(path, 'postProcessing/balance/0/energyBalance.dat')
-        if os.path.exists(f):
-            last = sgfcase.read_dat(f)[-1]
-            worst = max(worst, abs(last[-1]))
-            lines.append('energy balance %s: input %.4g J/m, quiet %.4g, viscous %.4g, error %.3g %% of the input'
-                         % (os.path.basename(path), last[11], last[7], last[8], 100 * last[-1]))
-    # (a goal the issue sets, reported: not a regression guard, it does not fail the validation)
-    lines.append('energy balance: largest error %.3g %% of the input work (goal <= 1 %%: %s)'
-                 % (100 * worst, 'met' if worst <= 0.01 else 'not met'))
+    # the energy balance of every run (functionObjects/energyBalance), reported: the issue's goal, not a guard
+    lines += sgfcase.energy_balance_lines(sorted(glob.glob(os.path.join(runs, '*-dx*'))))
     for (wave, dx), (R_s, E_s) in GUARD.items():
         if (wave, dx) not in results:
             continue
