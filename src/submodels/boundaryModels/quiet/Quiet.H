@@ -12,8 +12,9 @@ Description
         a_i = -(cp v_n n + cs (v - v_n n)) / (layers dx),
     whatever the density. cp = sqrt((K + 4G/3)/rho0) and cs = sqrt(G/rho0)
     are the particle's material's small-strain speeds, or given. Exact for a
-    plane wave at normal incidence; it reflects part of an oblique one
-    (most below about 30 degrees from the plane; tutorials/waveReflection).
+    plane wave at normal incidence. In the continuum it reflects 0.06 % of the
+    energy of a P wave at 30 degrees from the normal and 5 % at 60 (SV: 2 and
+    11 %; docs/theory.md (8.7)); tutorials/waveReflection measures it.
 
     An incoming motion (optional): the velocity v_i(t) of a wave coming up
     through the boundary (the free field's upgoing wave, half an outcrop
