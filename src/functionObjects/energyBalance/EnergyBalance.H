@@ -17,10 +17,14 @@ Description
     and the balance
         error = (W_walls + W_loads + W_gravity + W_quietIn)
                 - (K - K0 + W_stress + D_viscous + D_quiet),
-    reported also relative to the largest input work so far. Every step must
-    be executed for the integrals to hold (executeInterval 1, the default);
-    writeInterval thins the output. The viscous term costs a second pass of
-    the momentum sums each executed step (none without artificial viscosity).
+    reported also relative to the largest input work so far. Executed every
+    step (executeInterval 1, the default) the integrals follow the run's own
+    steps; executeInterval N samples the powers every N steps, a trapezoidal
+    rule of step N dt (shakingColumn at dx 1 m, dt 1 ms: N = 10 moved the
+    balance error from -0.72 to -0.80 % of the input). writeInterval thins the
+    output. The viscous term costs a second pass of the momentum sums each
+    executed step (none without artificial viscosity): about one step's cost,
+    which executeInterval divides.
 
 Usage
     energy { type energyBalance; writeInterval 10; }

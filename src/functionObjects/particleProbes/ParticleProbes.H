@@ -35,7 +35,7 @@ Usage
 
     | keyword        | meaning                                        | default |
     | fields         | fields to record                               | -       |
-    | probeLocations | points; the nearest soil particle is followed | -       |
+    | probeLocations | points in the initial configuration (x0); the soil particle that started nearest is followed | - |
     | maxDistance    | farthest a location may be from it [m]        | 3 dx    |
     | relativeTo     | a wall: U, displacement and acceleration less its prescribed motion (WallMotion.H; the displacement since time 0) | none |
 
@@ -73,17 +73,19 @@ public:
             if (dim == 2) r.z = 0;
             return mag2(r);
         };
+        // the locations are in the initial configuration (x0, kept across restarts): a restarted run
+        // follows the particles the first run followed, wherever the shaking has carried them
         for (std::size_t k = 0; k < locations.size(); ++k) {
             const Vec3& x = locations[k];
             std::size_t best = 0;
             for (std::size_t i = 1; i < f.nSoil; ++i)
-                if (dist2(f.x[i], x) < dist2(f.x[best], x)) best = i;
-            const double r = std::sqrt(dist2(f.x[best], x));
+                if (dist2(f.x0[i], x) < dist2(f.x0[best], x)) best = i;
+            const double r = std::sqrt(dist2(f.x0[best], x));
             if (r > maxDistance)
                 d.errorAt(d.elementPos("probeLocations", k), "probeLocations",
                           "probe " + std::to_string(k) + " at " + text(x) + " is " + text(r) +
-                              " m from the nearest soil particle (origId " + std::to_string(f.origId[best]) + " at " +
-                              text(f.x[best]) + "), farther than " + limit +
+                              " m from the nearest soil particle (origId " + std::to_string(f.origId[best]) +
+                              ", which started at " + text(f.x0[best]) + "), farther than " + limit +
                               ": it would follow a particle that is not there. Check the location (metres), "
                               "or give a larger maxDistance");
             index_.push_back(best);
@@ -117,8 +119,8 @@ public:
             if (!o) throw RunError("cannot write " + (dir / field).string());
             o.precision(10);
             for (std::size_t p = 0; p < index_.size(); ++p)
-                o << "# Probe " << p << " (" << f.x[index_[p]].x << ' ' << f.x[index_[p]].y << ' ' << f.x[index_[p]].z
-                  << ")  # particle origId " << id_[p] << '\n';
+                o << "# Probe " << p << " (" << f.x0[index_[p]].x << ' ' << f.x0[index_[p]].y << ' '
+                  << f.x0[index_[p]].z << ")  # particle origId " << id_[p] << '\n';
             o << '#' << std::setw(16) << "Probe";
             for (std::size_t p = 0; p < index_.size(); ++p) o << ' ' << std::setw(17) << p;
             o << "\n#" << std::setw(16) << "Time" << '\n';

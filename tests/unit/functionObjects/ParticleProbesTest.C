@@ -50,7 +50,7 @@ TEST(ParticleProbes, LocationFarFromTheSoilIsAnError) {
         build("    tip\n    {\n        type particleProbes; fields (U);\n"
               "        probeLocations ((0.05 0.05 0)\n                        (0.05 5 0));\n    }\n"),
         {"system/controlDict:7: keyword 'probeLocations' in 'functions/tip'", "probe 1 at (0.05 5 0)",
-         "is 4.905 m from the nearest soil particle (origId 94 at (0.045 0.095 0))",
+         "is 4.905 m from the nearest soil particle (origId 94, which started at (0.045 0.095 0))",
          "farther than maxDistance 0.03 m (3 particle spacings of 0.01 m; the default)", "larger maxDistance"}));
     // maxDistance moves the limit
     EXPECT_EQ(build("    tip { type particleProbes; fields (U); probeLocations ((0.05 5 0)); maxDistance 10; }\n"), "");
