@@ -3,6 +3,7 @@
 # seconds): the hard case stays stable, the energy balance closes within 1 %, and the regression
 # guard of the surface PGA and of the first peak of the transfer function (frequency, height) holds;
 # then the quiet-base variant (-quietBase -dx 1): the surface follows the outcrop record delayed by H/Vs;
+# the sine sweep (-sineSweep -dx 1): its first peak within 4 % of Vs/4H;
 # and probeHistories relativeTo base matches the live relative probe at the written times.
 set -u
 . "$(dirname "$0")/caseTools.bash"
@@ -16,6 +17,10 @@ grep -q "overall: PASS" validation/result.txt || exit 1
 ./Allrun -quietBase -dx 1 > log.quietBase 2>&1 || { cat log.quietBase; exit 1; }
 grep -E "^1 |guard|overall" validation/result_quietBase.txt
 grep -q "overall: PASS" validation/result_quietBase.txt
+# the sine sweep: the transfer function's first peak against Vs/4H (within validate.py's SWEEP_F1_TOL)
+./Allrun -sineSweep -dx 1 > log.sineSweep 2>&1 || { cat log.sineSweep; exit 1; }
+grep -E "sweep f1|overall" validation/result_sineSweep.txt
+grep -q "overall: PASS" validation/result_sineSweep.txt || exit 1
 # probeHistories relativeTo base (the written times) against the live relative probe
 /usr/bin/python3 - <<'END' || exit 1
 import sys

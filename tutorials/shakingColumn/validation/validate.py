@@ -13,7 +13,8 @@ Stability: the run ends (42 s), and its kinetic energy in the last 10 s stays be
 Regression guard at the coarsest spacing (dx 1 m: tests/regression/shakingColumnCoarse.sh): the
 surface PGA, the f1 peak's frequency and amplification, within 0.1 % (deterministic runs).
 Writes validation/result.txt and validation/shakingColumn.png; for the sine-sweep runs (./Allrun -sineSweep)
-validation/result_sineSweep.txt and validation/shakingColumn_sineSweep.png, without the guard.
+validation/result_sineSweep.txt and validation/shakingColumn_sineSweep.png, without the guard but with
+f1 judged against Vs/4H within SWEEP_F1_TOL.
 Usage: validate.py RUNS_FOLDER [rigid|sweep]
 """
 import os
@@ -27,6 +28,9 @@ sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.joi
 import sgfcase  # noqa: E402
 
 GUARD = {1.0: {'PGA': 1.224223, 'f1': 3.857143, 'H1': 72.47682}}   # dx: {key: value} (./Allrun -dx 1)
+# The sweep's f1 against the closed form Vs/4H: measured -2.8, -1.2 and -2.0 % at dx 1, 0.5 and 0.25 m (README);
+# 4 % holds those and fails a frequency error of the sweep or of the column's stiffness of a few percent.
+SWEEP_F1_TOL = 0.04
 GUARD_TOL = 1e-3
 
 
@@ -88,7 +92,12 @@ def main():
         late = e['Time'] > e['Time'][-1] - 10
         bounded = e['K'][late].max() < 0.5 * e['K'].max()   # no growth once the shaking is over
         good = finished and abs(err_end) <= 0.01 and bounded
-        ok &= good or mode != 'rigid'   # the sweep's run is reported (README), the record's judged
+        ok &= good or mode != 'rigid'   # the record's run judged; the sweep's energy is reported (README)
+        if mode == 'sweep':             # the sweep's first peak against Vs / 4H (issue 19's column check)
+            near = abs(p1 / f1 - 1) <= SWEEP_F1_TOL
+            ok &= near
+            lines.append('    dx %g: sweep f1 %.3f Hz within %g %% of Vs/4H = %.3f Hz: %s'
+                         % (dx, p1, 100 * SWEEP_F1_TOL, f1, 'PASS' if near else 'FAIL'))
         lines.append('    dx %g: ran to the end %s; energy balance within 1 %% %s; kinetic energy in the last 10 s '
                      'below half its largest (no growth) %s' % (dx, finished, abs(err_end) <= 0.01, bounded))
         for key, v in measured[dx].items():
