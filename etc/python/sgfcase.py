@@ -149,6 +149,14 @@ def runout_front(x, dx, reach=None):
     return reach[crowd >= 2].max() + 0.5 * dx
 
 
+def cpu_seconds(run):
+    """The solver's last ExecutionTime [s] in RUN/log.sphGeoFoam: the tutorials' cost column (CPU
+    seconds; on one thread the wall time). nan when there is no log or no such line."""
+    log = os.path.join(run, 'log.sphGeoFoam')
+    m = re.findall(r'ExecutionTime = ([0-9.]+) s', open(log).read()) if os.path.exists(log) else []
+    return float(m[-1]) if m else float('nan')
+
+
 def wall_time(log='log.sphGeoFoam'):
     """The run's last ClockTime [s] from a solver log (nan when there is none)."""
     try:

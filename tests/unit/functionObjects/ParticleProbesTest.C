@@ -1,4 +1,5 @@
-// particleProbes: each location follows the nearest soil particle; a location farther than
+// particleProbes: each location follows the soil particle that started nearest it (the initial
+// configuration x0, so that a restart follows the same particles); a location farther than
 // maxDistance (default 3 particle spacings) from every soil particle is an error naming the file,
 // line, probe, the distance and the nearest particle.
 #include "LatticeCloud.H"
@@ -18,11 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The functions { } of a controlDict built on a 10 x 10 lattice of 0.01 m (centres 0.005 ... 0.095);
-/// returns the InputError's message, "" when it builds (its files go below a temp folder).
-std::string build(const std::string& functions) {
+/// The functions { } of a controlDict built on a 10 x 10 lattice of 0.01 m (centres 0.005 ... 0.095),
+/// its particles carried by `carried` from where they started; returns the InputError's message, ""
+/// when it builds (its files go below a temp folder).
+std::string build(const std::string& functions, const Vec3& carried = Vec3{}) {
     const test::Lattice lat = test::lattice2D(10, 10, 0.01, 1000, [](const Vec3&) { return Vec3{}; });
-    const SphCloud cloud = test::elasticCloud(lat, "");
+    SphCloud cloud = test::elasticCloud(lat, "");
+    for (std::size_t i = 0; i < cloud.fields().nSoil; ++i) cloud.fields().x[i] += carried; // as a restart finds it
     const fs::path dir = fs::temp_directory_path() / ("sgf-particleProbes-" + std::to_string(::getpid()));
     const Dictionary d = Dictionary::fromString("functions\n{\n" + functions + "}\n", "system/controlDict");
     std::string msg;
@@ -57,4 +60,15 @@ TEST(ParticleProbes, LocationFarFromTheSoilIsAnError) {
     EXPECT_TRUE(test::mentions(
         build("    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0)); maxDistance 0; }\n"),
         {"keyword 'maxDistance' in 'functions/tip'", "positive"}));
+}
+
+TEST(ParticleProbes, LocationsAreInTheInitialConfiguration) {
+    // the soil carried 2 m along x (a shaken box at a restart): a location on the lattice as it was
+    // still finds its particle, and one where the soil is now is 2 m from where anything started
+    const Vec3 carried(2, 0, 0);
+    EXPECT_EQ(build("    tip { type particleProbes; fields (U); probeLocations ((0.05 0.05 0)); }\n", carried), "");
+    EXPECT_TRUE(test::mentions(
+        build("    tip { type particleProbes; fields (U); probeLocations ((2.05 0.045 0)); }\n", carried),
+        {"probe 0 at (2.05 0.045 0)", "is 1.955 m from the nearest soil particle",
+         "which started at (0.095 0.045 0)"}));
 }

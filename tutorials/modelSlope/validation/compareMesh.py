@@ -13,7 +13,6 @@ import os
 import re
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from yieldAcceleration import RHO, slope_parameters  # noqa: E402

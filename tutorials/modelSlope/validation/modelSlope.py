@@ -139,7 +139,7 @@ def main():
     if sweep:
         lines += transfer_function(run, t_acc, a_acc, ax[0])
     else:
-        args, scale, time_scale = motion_options(run)
+        args, scale, _ = motion_options(run)
         utility(run, ['responseSpectrum'] + args + ['-name', 'table', '-noPlot', '-periods', '0.01:0.005:2'])
         T, psa = spectrum(run, 'table')
         ax[1].semilogx(T, scale * psa, 'k', lw=0.8, label='the table (record x %g)' % scale)

@@ -63,12 +63,6 @@ def rms_error(t, u, t_ref, u_ref):
     return float(np.sqrt(np.mean((a - u_ref) ** 2)) / np.abs(u_ref).max())
 
 
-def seconds(run):
-    log = os.path.join(run, 'log.sphGeoFoam')
-    m = re.findall(r'ExecutionTime = ([0-9.]+) s', open(log).read()) if os.path.exists(log) else []
-    return float(m[-1]) if m else float('nan')
-
-
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
     dxs = sorted({float(re.search(r'dx([0-9.e-]+)$', r).group(1)) for r in glob.glob(os.path.join(runs, 'large-dx*'))},
@@ -106,8 +100,8 @@ def main():
         measured[dx] = e
         lines.append('%g | %.4f %.4f %.4f %.4f | %.4f %.4f %.4f %.4f | %.1f %.1f %.1f' % (
             dx, e['MN1 quiet'], e['MN1 rigid'], e['MN2 quiet'], e['MN2 rigid'], e['Lamb 0.5 large'],
-            e['Lamb 1 large'], e['Lamb 0.5 quiet'], e['Lamb 1 quiet'], seconds(run['quiet']), seconds(run['rigid']),
-            seconds(run['large'])))
+            e['Lamb 1 large'], e['Lamb 0.5 quiet'], e['Lamb 1 quiet'], sgfcase.cpu_seconds(run['quiet']), sgfcase.cpu_seconds(run['rigid']),
+            sgfcase.cpu_seconds(run['large'])))
         for key, v in e.items():
             sgfcase.regression('%s_dx%g' % (key.replace(' ', '_'), dx), v)
         if dx == dxs[-1]:  # the finest: the histories

@@ -18,7 +18,6 @@ f1 judged against Vs/4H within SWEEP_F1_TOL.
 Usage: validate.py RUNS_FOLDER [rigid|sweep]
 """
 import os
-import re
 import sys
 
 import numpy as np
@@ -48,11 +47,6 @@ def peak_near(f, h, f0):
     band = (f > 0.6 * f0) & (f < 1.4 * f0)
     k = np.argmax(np.where(band, h, 0))
     return f[k], h[k]
-
-
-def seconds(run):
-    m = re.findall(r'ExecutionTime = ([0-9.]+) s', open(os.path.join(run, 'log.sphGeoFoam')).read())
-    return float(m[-1]) if m else float('nan')
 
 
 def main():
@@ -88,7 +82,7 @@ def main():
         measured[dx] = {'PGA': pga, 'f1': p1, 'H1': h1}
         lines.append('%g %d | %.3f %.3f %+.2f %% | %.3f %.3f %+.2f %% | %.2f | %.3f | %.4g %+.3f %% | %.2e | %.1f'
                      % (dx, int(round(H / dx)) * 8, p1, f1, 100 * (p1 / f1 - 1), p3, f3, 100 * (p3 / f3 - 1), h1, pga,
-                        inputMax, 100 * err_end, k_end, seconds(run)))
+                        inputMax, 100 * err_end, k_end, sgfcase.cpu_seconds(run)))
         late = e['Time'] > e['Time'][-1] - 10
         bounded = e['K'][late].max() < 0.5 * e['K'].max()   # no growth once the shaking is over
         good = finished and abs(err_end) <= 0.01 and bounded

@@ -34,7 +34,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lysmerKuhlemeyer as lk  # noqa: E402
 import obliqueBeam as beam  # noqa: E402
 from obliqueBeam import K, G, SPEED, sgfcase  # noqa: E402
-from reflection import seconds  # noqa: E402
 
 GUARD = {('P', 0): 1.2159e-01, ('P', 30): 8.2445e-02, ('P', 60): 9.0025e-02,     # (wave, angle): R at
          ('S', 0): 1.4672e-01, ('S', 30): 1.0321e-01, ('S', 60): 1.7644e-01}     # dx = 20 mm (README)
@@ -105,7 +104,7 @@ def main():
         p = beam.parameters(quiet)
         m = measure(quiet, reference)
         m.update(wave=wave, angle=int(angle), dx=float(dx), sigma=p['sigma'], width=p['width'],
-                 cost=(seconds(quiet), seconds(reference)))
+                 cost=(sgfcase.cpu_seconds(quiet), sgfcase.cpu_seconds(reference)))
         rows.append(m)
     if not rows:
         print('no oblique runs under %s: run ./Allrun -oblique first' % runs)

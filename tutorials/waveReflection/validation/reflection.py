@@ -43,12 +43,6 @@ def at(t, e, when):
     return float(np.interp(when, t, e))
 
 
-def seconds(run):
-    log = os.path.join(run, 'log.sphGeoFoam')
-    m = re.findall(r'ExecutionTime = ([0-9.]+) s', open(log).read()) if os.path.exists(log) else []
-    return float(m[-1]) if m else float('nan')
-
-
 def main():
     runs = sys.argv[1] if len(sys.argv) > 1 else 'runs'
     found = {}
@@ -79,7 +73,7 @@ def main():
             results[(wave, dx)] = (R, e_inc)
             n = int(round(L / dx)) * 8
             lines.append('%s %g %d %.6g %.6g %.6g %.4e %.4e %.2f %.2f'
-                         % (wave, dx, n, e_inc, e_q, e_r, R, raw, seconds(rq), seconds(rr)))
+                         % (wave, dx, n, e_inc, e_q, e_r, R, raw, sgfcase.cpu_seconds(rq), sgfcase.cpu_seconds(rr)))
             sgfcase.regression('R_%s_dx%g' % (wave, dx), R)
             ls = {0.02: ':', 0.01: '--', 0.005: '-'}.get(dx, '-.')
             col = 'C0' if wave == 'P' else 'C3'
