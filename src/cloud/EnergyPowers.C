@@ -28,9 +28,24 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
     }
     e.kinetic = kinetic, e.gravity = gravity, e.stress = stress;
     e.elastic = elasticEnergy();
+    bool inviscidRates = false; // energyScratch_.dvdt: the rates without the viscosity
+    if (viscosity_->active() && ratesValid_) {
+        // the sums once more without the viscosity, into a copy of the fields: a_visc = a - a_inviscid
+        if (!inviscid_) inviscid_ = ArtificialViscosity::New(Dictionary::fromString("type none;", "energyPowers"));
+        energyScratch_ = f_;
+        const WallContacts walls = wallContacts();
+        inviscid_->momentumSums(momentumInput(walls, energyScratch_));
+        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(energyScratch_, ratesTime_); // as computeRatesAhead adds them
+        if (!tractions_.empty()) tractions_.addTo(energyScratch_, state, ratesTime_);
+        double viscous = 0;
+        for (long i = 0; i < n; ++i) viscous += f_.m[i] * dot(f_.dvdt[i] - energyScratch_.dvdt[i], v[i]);
+        e.viscous = viscous;
+        inviscidRates = true;
+    }
     // the walls' power: a single moving wall's is v_wall times the whole force the walls put on
     // the soil, sum m a - M g - the loads' and tractions' forces (every pair term between soil and
-    // wall in it, the viscous ones too; the soil's own pairs cancel); with several moving walls each
+    // wall in it; the soil's own pairs cancel), but without the viscous pairs: their power on the
+    // soil is in e.viscous already (so a from the inviscid sums); with several moving walls each
     // wall's load (Walls::load: the stress pairs only) times its velocity
     int moving = 0;
     for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
@@ -43,7 +58,8 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
         if (mag2(u) == 0 && mag2(omega) == 0) continue;
         if (moving == 1 && mag2(omega) == 0 && ratesValid_) {
             Vec3 F;
-            for (long i = 0; i < n; ++i) F += f_.m[i] * (f_.dvdt[i] - gravity_);
+            const std::vector<Vec3>& a = inviscidRates ? energyScratch_.dvdt : f_.dvdt;
+            for (long i = 0; i < n; ++i) F += f_.m[i] * (a[i] - gravity_);
             F -= surfaceLoads_.empty() ? Vec3{} : surfaceLoads_.force(ratesTime_);
             F -= tractions_.empty() ? Vec3{} : tractions_.force(f_, state, ratesTime_);
             e.walls += dot(F, u);
@@ -56,18 +72,6 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
     if (!tractions_.empty()) {
         const SoilTractions::Power q = tractions_.power(f_, state, ratesTime_);
         e.quiet = q.total, e.quietInput = q.input;
-    }
-    if (viscosity_->active() && ratesValid_) {
-        // the sums once more without the viscosity, into a copy of the fields: a_visc = a - a_inviscid
-        if (!inviscid_) inviscid_ = ArtificialViscosity::New(Dictionary::fromString("type none;", "energyPowers"));
-        energyScratch_ = f_;
-        const WallContacts walls = wallContacts();
-        inviscid_->momentumSums(momentumInput(walls, energyScratch_));
-        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(energyScratch_, ratesTime_); // as computeRatesAhead adds them
-        if (!tractions_.empty()) tractions_.addTo(energyScratch_, state, ratesTime_);
-        double viscous = 0;
-        for (long i = 0; i < n; ++i) viscous += f_.m[i] * dot(f_.dvdt[i] - energyScratch_.dvdt[i], v[i]);
-        e.viscous = viscous;
     }
     return e;
 }

@@ -306,6 +306,7 @@ SoilTractions::StateOf SphCloud::soilState() const {
     return [this](std::size_t i) {
         SoilParticle s;
         s.x = f_.x[i];
+        s.x0 = f_.x0[i];
         if (geom_.dim == 3 && pack3_.size() > i)
             s.v = pack3_[i].vel();
         else if (geom_.dim == 2 && pack2_.size() > i)

@@ -2,7 +2,8 @@
 # The modelSlope tutorial, coarse: dx 2 cm through the strong part of the record (12 s, about a minute
 # on one thread). Its validation decides: the regression guard of potentiometer 11's displacement and
 # accelerometer 7's spectral peak (validation/modelSlope.py GUARD); a 5 % change of the soft clay's
-# strength fails it (README).
+# strength fails it (README). The same with quiet side walls (-quietSides: its own guard, and the static
+# free field holding the soil beside them before the shaking), and a restart in the middle of the shaking.
 set -u
 . "$(dirname "$0")/caseTools.bash"
 c=$(scratchCase modelSlope)
@@ -11,7 +12,10 @@ cd "$c" || exit 1
 ./Allrun -dx 0.02 -endTime 12 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
 r=runs/viscoplastic-dx0.02/validation/result.txt
 cat $r
-grep -q "overall: PASS" $r
+grep -q "overall: PASS" $r || exit 1
+./Allrun -quietSides -dx 0.02 -endTime 12 > log.Allrun.quiet 2>&1 || { cat log.Allrun.quiet; exit 1; }
+cat runs/quietSides-dx0.02/validation/result.txt
+grep -q "overall: PASS" runs/quietSides-dx0.02/validation/result.txt || exit 1
 # a restart in the middle of the shaking (from the time 10 folder) gives the same potentiometer history
 r=runs/viscoplastic-dx0.02
 cp -r $r restart && rm -rf restart/1[1-9] restart/postProcessing restart/log.sphGeoFoam

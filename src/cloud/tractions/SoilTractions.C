@@ -6,7 +6,7 @@ namespace sgf {
 
 void SoilTractions::add(std::unique_ptr<BoundaryModel> model, const Dictionary& d, const ParticleFields& f,
                         double reach) {
-    model->checkSoil(f.x, f.nSoil, reach, d);
+    model->checkSoil(model->loadsByStartPosition() ? f.x0 : f.x, f.nSoil, reach, d);
     models_.push_back(std::move(model));
     candidates_.emplace_back();
 }
@@ -29,16 +29,18 @@ void SoilTractions::rebuild(const ParticleFields& f, double pad) {
         auto& c = candidates_[b];
         c.clear();
         const double reach = models_[b]->soilReach() + pad;
+        const auto& x = at(*models_[b], f);
         for (std::size_t i = 0; i < f.nSoil; ++i)
-            if (models_[b]->soilDistance(f.x[i]) < reach) c.push_back(i);
+            if (models_[b]->soilDistance(x[i]) < reach) c.push_back(i);
     }
 }
 
 void SoilTractions::addTo(ParticleFields& f, const StateOf& state, double t) const {
     for (std::size_t b = 0; b < models_.size(); ++b) {
         const BoundaryModel& m = *models_[b];
+        const auto& x = at(m, f);
         for (std::size_t i : candidates_[b])
-            if (m.soilDistance(f.x[i]) < m.soilReach()) f.dvdt[i] += m.soilAcceleration(state(i), t);
+            if (m.soilDistance(x[i]) < m.soilReach()) f.dvdt[i] += m.soilAcceleration(state(i), t);
     }
 }
 
@@ -46,11 +48,12 @@ SoilTractions::Power SoilTractions::power(const ParticleFields& f, const StateOf
     Power p;
     for (std::size_t b = 0; b < models_.size(); ++b) {
         const BoundaryModel& m = *models_[b];
+        const auto& x = at(m, f);
         for (std::size_t i : candidates_[b]) {
-            if (!(m.soilDistance(f.x[i]) < m.soilReach())) continue;
+            if (!(m.soilDistance(x[i]) < m.soilReach())) continue;
             const SoilParticle s = state(i);
             p.total += f.m[i] * dot(m.soilAcceleration(s, t), s.v);
-            p.input += f.m[i] * dot(m.soilInputAcceleration(s, t), s.v);
+            p.input += f.m[i] * m.soilInputPower(s, t);
         }
     }
     return p;
@@ -60,8 +63,9 @@ Vec3 SoilTractions::force(const ParticleFields& f, const StateOf& state, double 
     Vec3 F;
     for (std::size_t b = 0; b < models_.size(); ++b) {
         const BoundaryModel& m = *models_[b];
+        const auto& x = at(m, f);
         for (std::size_t i : candidates_[b])
-            if (m.soilDistance(f.x[i]) < m.soilReach()) F += f.m[i] * m.soilAcceleration(state(i), t);
+            if (m.soilDistance(x[i]) < m.soilReach()) F += f.m[i] * m.soilAcceleration(state(i), t);
     }
     return F;
 }

@@ -45,6 +45,10 @@ public:
     Vec3 force(const ParticleFields& f, const StateOf& state, double t) const;
 
 private:
+    /// The positions boundary m measures its reach in: current, or start (loadsByStartPosition).
+    static const std::vector<Vec3>& at(const BoundaryModel& m, const ParticleFields& f) {
+        return m.loadsByStartPosition() ? f.x0 : f.x;
+    }
     std::vector<std::unique_ptr<BoundaryModel>> models_;
     std::vector<std::vector<std::size_t>> candidates_; ///< per boundary
 };

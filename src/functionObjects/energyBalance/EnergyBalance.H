@@ -8,7 +8,8 @@ Description
         W_walls    work of the moving walls on the soil, -int (F_wall . v_wall + T . omega)
         W_loads    work of the surface loads, int F(t) . v
         W_gravity  work of gravity, int m g . v
-        W_quietIn  work an incoming wave puts in through a quiet boundary
+        W_quietIn  work the quiet boundaries' prescribed parts put in: an incoming
+                   wave, a moving frame, the static free field (Quiet.H)
         D_quiet    energy the quiet boundaries absorb, -int (P_quiet - P_quietIn)
         D_viscous  energy the artificial viscosity dissipates, -int m a_visc . v
         W_stress   internal work, int V sigma : D
@@ -21,7 +22,7 @@ Description
     step (executeInterval 1, the default) the integrals follow the run's own
     steps; executeInterval N samples the powers every N steps, a trapezoidal
     rule of step N dt (shakingColumn at dx 1 m, dt 1 ms: N = 10 moved the
-    balance error from -0.72 to -0.80 % of the input). writeInterval thins the
+    balance error by 0.08 % of the input). writeInterval thins the
     output. The viscous term costs a second pass of the momentum sums each
     executed step (none without artificial viscosity): about one step's cost,
     which executeInterval divides.

@@ -75,7 +75,7 @@ struct WallParticles {
 
 /// A soil particle as a boundary that loads it sees it (loadsSoil), at the evaluation time.
 struct SoilParticle {
-    Vec3 x, v;
+    Vec3 x, v, x0; ///< position, velocity, start position
     double cp = 0, cs = 0; ///< its material's P- and S-wave speeds (small-strain moduli, rho0)
 };
 
@@ -140,11 +140,14 @@ public:
     /// below soilReach().
     virtual double soilDistance(const Vec3& x) const { return std::numeric_limits<double>::max(); }
     virtual double soilReach() const { return 0; }
+    /// True when soilDistance is of the particles' start positions x0 (a boundary moving with the
+    /// soil beside it), false for their current positions.
+    virtual bool loadsByStartPosition() const { return false; }
     /// The acceleration the boundary gives soil particle s at time t (while within reach).
     virtual Vec3 soilAcceleration(const SoilParticle& s, double t) const { return {}; }
-    /// Of that acceleration, the part a prescribed incoming motion drives (zero for none): the
-    /// power m a_in . v is the energy the boundary puts in, the rest is what it absorbs.
-    virtual Vec3 soilInputAcceleration(const SoilParticle& s, double t) const { return {}; }
+    /// Of the power that acceleration gives s (per unit mass, a . v), the part prescribed motions
+    /// and loads put in (zero for none); the rest is what the boundary absorbs.
+    virtual double soilInputPower(const SoilParticle& s, double t) const { return 0; }
     /// The largest speed an incoming motion gives the soil it loads (the run guards' bound); 0 for none.
     virtual double incomingSpeed() const { return 0; }
 

@@ -36,7 +36,9 @@ SETTLED = 3.0          # s: the slope at rest under its weight, before the recor
 # potentiometer 11's displacement at the end [m] and accelerometer 7's highest spectral peak [s]. The runs
 # are deterministic, so the tolerances are tight; a 5 % change of the soft clay's peak strength moves the
 # displacement from -0.36 to -0.22 cm (README), well past them.
-GUARD = {('viscoplastic', 0.02, 12.0): {'u11': -0.0036353, 'T7': 0.09}}
+GUARD = {('viscoplastic', 0.02, 12.0): {'u11': -0.0036353, 'T7': 0.09},
+         ('quietSides', 0.02, 12.0): {'u11': -0.0077161, 'T7': 0.09}}
+SIDE_DRIFT = 1e-4      # m: the quiet side walls' static free field holds the soil beside them to this at SETTLED
 GUARD_TOL_U, GUARD_TOL_T = 0.02, 0.0051
 POTENTIOMETERS = ('No. 11 (face)', 'No. 12 (crest)', 'No. 16 (crest, back)')
 ACCELEROMETERS = ('No. 6', 'No. 7')
@@ -166,6 +168,12 @@ def main():
     ok = True
     name = os.path.basename(run.rstrip('/'))
     variant, _, dx = name.rpartition('-dx')
+    if variant.startswith('quietSides'):
+        drift = side_drift(run)
+        passed = drift <= SIDE_DRIFT
+        ok &= passed
+        lines.append('quiet side walls at rest (t = %g s): the soil beside them moved %.3f mm from the table, '
+                     'at most %.1f mm: %s' % (SETTLED, 1e3 * drift, 1e3 * SIDE_DRIFT, 'PASS' if passed else 'FAIL'))
     guard = GUARD.get((variant, float(dx), round(float(c['Time'][-1]), 1))) if variant else None
     if guard and not sweep:
         T, psa = spectra['acc7']
@@ -178,6 +186,20 @@ def main():
                 label, value, want, tol, 'PASS' if passed else 'FAIL'))
     return sgfcase.finish(fig, ax, lines, ok, os.path.join(run, 'validation', 'modelSlope.png'),
                           result=os.path.join(run, 'validation', 'result.txt'))
+
+
+def side_drift(run):
+    """The largest horizontal displacement, relative to the table (the base layer's mean), of the soil
+    that started within 1.5 dx of the quiet side walls, at SETTLED: before the shaking only the static
+    free field holds it (zero for rigid walls)."""
+    x0 = sgfcase.read_cloud(run, '0')['positions'][:, 0]
+    c = sgfcase.read_cloud(run, '%g' % SETTLED)
+    y0 = c['positions'][:, 1] - c['displacement'][:, 1]
+    d = c['displacement'][:, 0]
+    dx = float(sgfcase.entry(os.path.join(run, 'system', 'slope'), 'dx'))
+    L = float(sgfcase.entry(os.path.join(run, 'system', 'slope'), 'L'))
+    side = (x0 < 1.5 * dx) | (x0 > L - 1.5 * dx)
+    return float(np.abs(d[side] - d[y0 < dx].mean()).max())
 
 
 def newmark(run, args, scale, axis):
