@@ -22,7 +22,8 @@ Description
     step (executeInterval 1, the default) the integrals follow the run's own
     steps; executeInterval N samples the powers every N steps, a trapezoidal
     rule of step N dt (shakingColumn at dx 1 m, dt 1 ms: N = 10 moved the
-    balance error by 0.08 % of the input). writeInterval thins the
+    balance error by 0.08 % of the input, before the single-wall fix of issue
+    19). writeInterval thins the
     output. The viscous term costs a second pass of the momentum sums each
     executed step (none without artificial viscosity): about one step's cost,
     which executeInterval divides.

@@ -11,9 +11,6 @@ import os
 import re
 import sys
 
-import numpy as np
-from scipy.signal import butter, sosfiltfilt
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import modelSlope  # noqa: E402  (its SETTLED, potentiometers and sgfcase)
 
@@ -21,12 +18,8 @@ sgfcase = modelSlope.sgfcase
 
 
 def histories(run, end):
-    """t and the three potentiometers' x displacement [m], from SETTLED, cut at end, 1 Hz low-pass."""
-    t, u = sgfcase.read_probe(os.path.join(run, 'postProcessing', 'potentiometers', '0', 'displacement'))
-    tu, ux = modelSlope.uniform(t, u[:, :, 0], 0.01)
-    keep = tu <= end + 1e-9
-    tu, ux = tu[keep], ux[keep] - ux[np.searchsorted(tu, modelSlope.SETTLED)]
-    low = sosfiltfilt(butter(4, 1.0, 'lowpass', fs=100, output='sos'), ux, axis=0)
+    """t and the three potentiometers' x displacement [m] from SETTLED on, cut at end, 1 Hz low-pass."""
+    tu, _, low = modelSlope.potentiometers(run, end)
     after = tu >= modelSlope.SETTLED
     return tu[after], low[after]
 

@@ -110,9 +110,14 @@ def probe_spectra(run):
     return out, t, a
 
 
-def potentiometers(run):
+def potentiometers(run, end=None):
+    """t, the potentiometers' x displacement from SETTLED and its 1 Hz low-pass (zero phase); the
+    history cut at `end` [s] before filtering, when given (compareRuns.py: runs of other lengths)."""
     t, u = sgfcase.read_probe(os.path.join(run, 'postProcessing', 'potentiometers', '0', 'displacement'))
     tu, ux = uniform(t, u[:, :, 0], 0.01)
+    if end is not None:
+        keep = tu <= end + 1e-9
+        tu, ux = tu[keep], ux[keep]
     ux -= ux[np.searchsorted(tu, SETTLED)]
     low = sosfiltfilt(butter(4, 1.0, 'lowpass', fs=100, output='sos'), ux, axis=0)
     return tu, ux, low
