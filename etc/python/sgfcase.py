@@ -191,14 +191,19 @@ def regression(name, value):
         print('REGRESSION %s %.17g' % (name, value), flush=True)
 
 
-def guard(label, value, want, rel):
-    """A regression guard of a coarse run: value against the recorded want within rel (relative).
+def guard(label, value, want, rel, tol=None):
+    """A regression guard of a coarse run: value against the recorded want within rel (relative),
+    or within tol (absolute) where tol is given. A want of None (not recorded) fails.
     Returns (passed, line); the line says what was checked. The tolerances are the tutorials' own,
     each shown in its README to fail when a physical parameter changes slightly."""
-    tol = rel * abs(want)
+    if want is None:
+        return False, 'regression %s: %.5g, no recorded value: FAIL' % (label, value)
+    if tol is None:
+        tol = rel * abs(want)
     passed = abs(value - want) <= tol
-    return passed, 'regression %s: %.5g against %.5g +- %.2g (%g %%): %s' % (
-        label, value, want, tol, 100 * rel, 'PASS' if passed else 'FAIL')
+    share = '' if rel is None else ' (%g %%)' % (100 * rel)
+    return passed, 'regression %s: %.5g against %.5g +- %.2g%s: %s' % (
+        label, value, want, tol, share, 'PASS' if passed else 'FAIL')
 
 
 PLOT_DEFAULTS = {'savefig.dpi': 130}   # the project's plots: the dpi of a figure saved without one

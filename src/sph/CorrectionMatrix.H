@@ -125,6 +125,7 @@ template <int D> void correctionMatrices(const ParticleFields& f, const std::vec
                 c.rho = a.rho;
                 c.c = a.c;
                 c.needStress = false; // volumes only
+                c.needPushes = false;
                 WallBuffers& buf = buffers[nb.thread];
                 gatherWallContacts(walls, c, nb, buf);
                 for (int q = nb.soilEnd; q < nb.wallEnd; ++q)

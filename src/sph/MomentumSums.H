@@ -29,7 +29,8 @@ Description
     One pair formula serves every partner (particles/PairLoop.H: soil, then
     walls, then images, in candidate order): a soil or image partner brings
     its packed record (PackedState.H), a wall particle the partner its
-    boundary model makes of it for this centre (WallContacts.H).
+    boundary model makes of it for this centre (WallContacts.H), with its own
+    velocity for the viscosity (a ghost's extrapolated one, GhostParticles.H).
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Dispatch.H"
 #include "particles/NeighbourList.H"
@@ -96,11 +97,12 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
             SymmTensor Bi; // K == 2: B_i^-1
             const SymmTensor Pi0 = a.P();
             if constexpr (K == 2) Bi = in.Binv[i];
-            // the pair formula, for a partner of velocity vj, density rhoj, sound speed cj, volume
-            // vol, P = sigma/rho^2 Pj, pair-stress tensor Rj, B^-1 Bj and mean weight meanJ
-            auto pair = [&](const PackedParticle<D>& b, double r2, double vjx, double vjy, double vjz, double rhoj,
-                            double cj, double vol, const SymmTensor& Pj, const SymmTensor& Rj, const SymmTensor& Bj,
-                            double meanJ) __attribute__((always_inline)) {
+            // the pair formula, for a partner of velocity vj (in the viscosity: uj), density rhoj,
+            // sound speed cj, volume vol, P = sigma/rho^2 Pj, pair-stress tensor Rj, B^-1 Bj and
+            // mean weight meanJ
+            auto pair = [&](const PackedParticle<D>& b, double r2, double vjx, double vjy, double vjz, double ujx,
+                            double ujy, double ujz, double rhoj, double cj, double vol, const SymmTensor& Pj,
+                            const SymmTensor& Rj, const SymmTensor& Bj, double meanJ) __attribute__((always_inline)) {
                 const double rx = a.x - b.x, ry = a.y - b.y;
                 double rz = 0.0;
                 if constexpr (D == 3) rz = a.z - b.z;
@@ -138,7 +140,8 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 if constexpr (D == 3) vz = a.vz - vjz;
                 drho += mj * (vx * gx + vy * gy + (D == 3 ? vz * gz : 0.0));
                 if constexpr (Visc::active) {
-                    const double vr = vx * rx + vy * ry + (D == 3 ? vz * rz : 0.0);
+                    double vr = (a.vx - ujx) * rx + (a.vy - ujy) * ry;
+                    if constexpr (D == 3) vr += (a.vz - ujz) * rz;
                     const double pi = visc(vr, r2, h, 0.5 * (a.c + cj), 0.5 * (a.rho + rhoj));
                     Sxx -= pi;
                     Syy -= pi;
@@ -191,7 +194,7 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 SymmTensor Rj, Bj;
                 if constexpr (AS) Rj = in.R[j];
                 if constexpr (K == 2) Bj = in.Binv[j];
-                pair(b, nb.r2[q], b.vx, b.vy, vjz, b.rho, b.c, b.vol, b.P(), Rj, Bj,
+                pair(b, nb.r2[q], b.vx, b.vy, vjz, b.vx, b.vy, vjz, b.rho, b.c, b.vol, b.P(), Rj, Bj,
                      AS && in.meanWeight ? in.meanWeight[j] : 0.0);
             };
             for (int q = 0; q < nb.soilEnd; ++q) particle(q);
@@ -212,7 +215,8 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                     const int k = q - nb.soilEnd;
                     if (buf.acts[k] & WallBuffers::partner) {
                         const WallPartner& s = buf.partners[k];
-                        pair(pk[nb.j[q]], nb.r2[q], s.v.x, s.v.y, s.v.z, s.rho, s.c, s.vol, s.P, s.R, s.Binv, meanJ);
+                        pair(pk[nb.j[q]], nb.r2[q], s.v.x, s.v.y, s.v.z, s.vViscous.x, s.vViscous.y, s.vViscous.z,
+                             s.rho, s.c, s.vol, s.P, s.R, s.Binv, meanJ);
                     }
                     if (buf.acts[k] & WallBuffers::push) {
                         ax += buf.pushes[k].x;

@@ -15,7 +15,8 @@ void gatherWallContacts(const WallContacts& walls, const ContactCentre& a, const
             const BoundaryModel& m = *walls.models[w];
             const int k = q - nb.soilEnd;
             const bool p = m.partners(a, walls.particles, nb.j + q, e - q, buf.partners.data() + k);
-            const bool s = m.pushes(a, walls.particles, nb.j + q, nb.r2 + q, e - q, buf.pushes.data() + k);
+            const bool s =
+                a.needPushes && m.pushes(a, walls.particles, nb.j + q, nb.r2 + q, e - q, buf.pushes.data() + k);
             const unsigned char acts = (p ? WallBuffers::partner : 0) | (s ? WallBuffers::push : 0);
             for (int i = k; i < e - nb.soilEnd; ++i) buf.acts[i] = acts;
         });

@@ -15,10 +15,13 @@ runCase
 /usr/bin/python3 validation/validate.py --method artificialStress --dx 0.01 || exit 1
 read -r method dx period err zeta spacing wall < validation/result.txt
 /usr/bin/python3 - "$period" "$err" "$zeta" <<'END'
-import sys
+import os, sys
+sys.path.insert(0, os.path.join(os.environ['SGF_SOURCE_DIR'], 'etc', 'python'))
+import sgfcase
 period, err, zeta = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
-ok = abs(period / 0.19845 - 1) < 0.01 and 0 <= zeta < 1
-print('period %.5f s (0.19845 +- 1 %%; %+.1f %% against Eq. B-3), damping %.2f %% (limit 1 %%): %s'
-      % (period, err, zeta, 'ok' if ok else 'FAIL'))
-sys.exit(0 if ok else 1)
+ok, line = sgfcase.guard('period [s]', period, 0.19845, 0.01)
+print('%s (%+.1f %% against Eq. B-3)' % (line, err))
+kept = 0 <= zeta < 1
+print('damping ratio %.2f %% (the oscillation kept: 0 to 1 %%): %s' % (zeta, 'PASS' if kept else 'FAIL'))
+sys.exit(0 if ok and kept else 1)
 END

@@ -15,6 +15,11 @@ scratchCase() {  # scratchCase TUTORIAL -> prints a fresh copy's path
     (cd "$d" && rm -rf [0-9]* postProcessing log.* constant/polyMesh runs cases)
     echo "$d"
 }
+regressionValues() {  # regressionValues LOG...: its REGRESSION lines, when SGF_REGRESSION_VALUES=1
+    # (an Allrun's validation prints them into its log; benchmarks/compareRegressions reads them)
+    [ "${SGF_REGRESSION_VALUES:-}" = 1 ] && grep -h '^REGRESSION ' "$@"
+    return 0
+}
 foamHeader() {  # foamHeader OBJECT: the FoamFile header of a dictionary written by a test
     printf 'FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object %s;\n}\n' "$1"
 }

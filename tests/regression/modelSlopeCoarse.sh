@@ -10,10 +10,12 @@ c=$(scratchCase modelSlope)
 trap 'rm -rf "$c"' EXIT
 cd "$c" || exit 1
 ./Allrun -dx 0.02 -endTime 12 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+regressionValues log.Allrun
 r=runs/viscoplastic-dx0.02/validation/result.txt
 cat $r
 grep -q "overall: PASS" $r || exit 1
 ./Allrun -quietSides -dx 0.02 -endTime 12 > log.Allrun.quiet 2>&1 || { cat log.Allrun.quiet; exit 1; }
+regressionValues log.Allrun.quiet
 cat runs/quietSides-dx0.02/validation/result.txt
 grep -q "overall: PASS" runs/quietSides-dx0.02/validation/result.txt || exit 1
 # a restart in the middle of the shaking (from the time 10 folder) gives the same potentiometer history

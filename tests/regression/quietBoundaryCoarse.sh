@@ -9,6 +9,7 @@ c=$(scratchCase quietBoundary)
 trap 'rm -rf "$c"' EXIT
 cd "$c" || exit 1
 ./Allrun -dx 0.04 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+regressionValues log.Allrun
 grep -E "guard|overall|reflects" validation/result.txt
 grep -q "overall: PASS" validation/result.txt || exit 1
 # the reference itself: Lamb's solution against an independent f-k integration, Flamant, scaling

@@ -7,10 +7,12 @@
 # (a pure shear: no volume change, so K plays no part). a = 0.1 m, b = 0.2 m, G = 1 MPa, the disc
 # at 0.1 rad/s reached over 0.02 s; the shear wave crosses the annulus in 3 ms, so the response is
 # quasi-static. T / theta is averaged over theta = 0.001 ... 0.003 rad.
-# setParticles gives the region walls the normal and distance of their surface, so the ghosts
-# extrapolate the soil's velocity (Zhu's beta, betaMax 1.5). Measured: -15.6 % at dx = 5 mm,
-# -7.1 % at 2.5 mm (with betaMax 1, the ghosts taking the wall's velocity: -20.5 % and -13.8 %; a
-# layer about h thick lags behind each wall). The test asks for errors within 20 % at 5 mm and 10 %
+# setParticles gives the region walls the normal and distance of their surface. The ghosts take
+# the mirror velocity in the velocity gradient (gradientVelocity mirror, docs/theory.md §8.1) and
+# Zhu's extrapolation (betaMax 1.5) in the viscosity. Measured: -8.8 % at dx = 5 mm, -4.1 % at
+# 2.5 mm (with Zhu's velocity also in the gradient, `gradientVelocity extrapolated`: -15.6 % and
+# -7.1 %; with that and betaMax 1, the ghosts taking the wall's velocity: -20.5 % and -13.8 %; a
+# layer about h thick lags behind each wall). The test asks for errors within 12 % at 5 mm and 6 %
 # at 2.5 mm, the second at most 0.6 times the first (the error shrinks with the spacing).
 set -u
 . "$(dirname "$0")/caseTools.bash"
@@ -98,8 +100,8 @@ for case, dx in zip(sys.argv[1:], ('5 mm', '2.5 mm')):
     err.append(k / exact - 1)
     print('dx %s: T/theta %.4g N m per rad and m, exact 4 pi G / (1/a^2 - 1/b^2) = %.4g: %+.1f %%'
           % (dx, k, exact, 100 * err[-1]))
-ok = abs(err[0]) < 0.20 and abs(err[1]) < 0.10 and abs(err[1]) <= 0.6 * abs(err[0])
-print('within 20 %% at 5 mm and 10 %% at 2.5 mm, the second smaller (x %.2f): %s' % (abs(err[1]) / abs(err[0]), 'ok' if ok else 'FAIL'))
+ok = abs(err[0]) < 0.12 and abs(err[1]) < 0.06 and abs(err[1]) <= 0.6 * abs(err[0])
+print('within 12 %% at 5 mm and 6 %% at 2.5 mm, the second smaller (x %.2f): %s' % (abs(err[1]) / abs(err[0]), 'ok' if ok else 'FAIL'))
 sys.exit(0 if ok else 1)
 PY
 echo "rotating disc torque checks passed"

@@ -11,6 +11,7 @@ c=$(scratchCase shakingColumn)
 trap 'rm -rf "$c"' EXIT
 cd "$c" || exit 1
 ./Allrun -dx 1 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+regressionValues log.Allrun
 grep -E "^1 |dx 1:|guard|overall" validation/result.txt
 grep -q "overall: PASS" validation/result.txt || exit 1
 # the quiet base that carries the record: the surface follows the outcrop motion

@@ -10,8 +10,10 @@ c=$(scratchCase waveReflection)
 trap 'rm -rf "$c"' EXIT
 cd "$c" || exit 1
 ./Allrun -dx 0.02 > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+regressionValues log.Allrun
 grep -E "guard|overall" validation/result.txt
 grep -q "overall: PASS" validation/result.txt || exit 1
 ./Allrun -oblique -dx 0.02 > log.Allrun.oblique 2>&1 || { cat log.Allrun.oblique; exit 1; }
+regressionValues log.Allrun.oblique
 grep -E "regression|overall" validation/result_oblique.txt
 grep -q "overall: PASS" validation/result_oblique.txt

@@ -60,6 +60,7 @@ struct ContactCentre {
     const SymmTensor* R = nullptr; ///< its pair-stress tensor (tensileInstability), or null: not needed
     const SymmTensor* Binv = nullptr; ///< its kernel correction B^-1, or null: not needed
     bool needStress = true; ///< false: the caller reads v and vol only (P, R, Binv may be left)
+    bool needPushes = true; ///< false: the caller reads the partners only (no push is computed)
 };
 
 /// The wall particles, by particle index j (normal and distance at j - begin).
@@ -82,7 +83,8 @@ struct SoilParticle {
 
 /// What a wall particle is in a soil particle's SPH sums.
 struct WallPartner {
-    Vec3 v;
+    Vec3 v; ///< in the continuity equation and the velocity gradient
+    Vec3 vViscous; ///< in the dissipative terms: the artificial viscosity, the velocity smoothing
     double rho = 0, c = 0, vol = 0;
     SymmTensor P, R, Binv;
 };

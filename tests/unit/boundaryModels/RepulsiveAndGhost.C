@@ -1,12 +1,16 @@
 // Boundary models against their formulas and in a cloud: the repulsive wall (Monaghan 1994)
-// stops a particle thrown at it; Zhu's ghost velocity and the free-slip stress mirror.
+// stops a particle thrown at it; Zhu's ghost velocity and the free-slip stress mirror; the ghosts'
+// stress and velocity-gradient terms exchange no energy with the soil (gradientVelocity mirror).
 #include "cloud/SphCloud.H"
 #include "submodels/boundaryModels/ghostParticles/GhostParticles.H"
 #include "submodels/boundaryModels/repulsive/Repulsive.H"
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 #include <gtest/gtest.h>
 
 using namespace sgf;
@@ -84,20 +88,90 @@ TEST(GhostParticles, ZhuVelocityAndMirroredStress) {
     EXPECT_DOUBLE_EQ(m.xz, 1);
 }
 
-TEST(GhostParticles, WarnsOfNoSlipGhostsBelowBetaMaxOneAndAHalf) {
-    // betaMax 1 makes an elastic solid at rest unstable (tests/regression/ghostWallStability.sh)
+TEST(GhostParticles, WarnsOfExtrapolatedNoSlipGhostsBelowBetaMaxOneAndAHalf) {
+    // extrapolated ghosts with betaMax 1 make an elastic solid at rest unstable
+    // (tests/regression/ghostWallStability.sh); mirror ghosts do not, at any betaMax
     const auto d = Dictionary::fromString(R"(
-        low   { type ghostParticles; slip noSlip; betaMax 1; }
-        dflt  { type ghostParticles; slip noSlip; }
-        free  { type ghostParticles; slip freeSlip; betaMax 1; }
+        low    { type ghostParticles; slip noSlip; betaMax 1; gradientVelocity extrapolated; }
+        mirror { type ghostParticles; slip noSlip; betaMax 1; }
+        dflt   { type ghostParticles; slip noSlip; gradientVelocity extrapolated; }
+        free   { type ghostParticles; slip freeSlip; betaMax 1; gradientVelocity extrapolated; }
     )");
-    const GhostParticles low(d.subDict("low"), "low", 0.01), dflt(d.subDict("dflt"), "dflt", 0.01),
-        free(d.subDict("free"), "free", 0.01);
+    const GhostParticles low(d.subDict("low"), "low", 0.01), mirror(d.subDict("mirror"), "mirror", 0.01),
+        dflt(d.subDict("dflt"), "dflt", 0.01), free(d.subDict("free"), "free", 0.01);
     ASSERT_EQ(low.notes().size(), 1u);
     EXPECT_NE(low.notes()[0].find("wall 'low'"), std::string::npos);
-    EXPECT_NE(low.notes()[0].find("betaMax 1 (< 1.5)"), std::string::npos);
+    EXPECT_NE(low.notes()[0].find("betaMax 1 (< 1.5) and gradientVelocity extrapolated"), std::string::npos);
+    EXPECT_TRUE(mirror.notes().empty());
     EXPECT_TRUE(dflt.notes().empty());
     EXPECT_TRUE(free.notes().empty());
+}
+
+namespace {
+/// The power the ghosts' stress term (momentum) and velocity-gradient term (strain power) exchange
+/// with soil particle A at x over a floor y = 0 of ghosts at rest, for the wall `spec`: with g_B
+/// any vector per ghost (here r_AB, a kernel gradient's direction), the two are
+///   m_A m_B vA . (P_A + P_B) g_B   and   V_A sigma_A : vol_B (v_B - vA) (x) g_B.
+/// Returns {momentum power, strain power}.
+std::pair<double, double> ghostPowers(const char* spec, const Vec3& x, const Vec3& vA) {
+    const auto d = Dictionary::fromString(std::string("w { type ghostParticles; ") + spec + " }");
+    const GhostParticles wall(d.subDict("w"), "w", 0.01);
+    std::vector<Vec3> xs, vs, normals;
+    std::vector<double> ms, dists;
+    for (int layer = 0; layer < 3; ++layer)
+        for (int i = -3; i <= 3; ++i) {
+            xs.push_back({0.01 * i, -0.005 - 0.01 * layer, 0});
+            vs.push_back({0, 0, 0});
+            normals.push_back({0, 1, 0});
+            ms.push_back(0.2);
+            dists.push_back(0.005 + 0.01 * layer);
+        }
+    WallParticles w;
+    w.x = xs.data();
+    w.v = vs.data();
+    w.m = ms.data();
+    w.normal = normals.data();
+    w.distance = dists.data();
+    w.dMin = 0.005;
+    ContactCentre a;
+    a.x = x;
+    a.v = vA;
+    a.rho = 2000;
+    const SymmTensor sigma(-3e3, 700, 0, -5e3, 0, -4e3);
+    a.P = (1.0 / (a.rho * a.rho)) * sigma;
+    const int n = static_cast<int>(xs.size());
+    std::vector<int> j(n);
+    for (int k = 0; k < n; ++k) j[k] = k;
+    std::vector<WallPartner> out(n);
+    wall.partners(a, w, j.data(), n, out.data());
+    const double mA = 0.2, VA = mA / a.rho;
+    double momentum = 0, strain = 0;
+    for (int k = 0; k < n; ++k) {
+        const Vec3 g = x - xs[k];
+        momentum += mA * ms[k] * dot(vA, dot(a.P + out[k].P, g));
+        strain += VA * out[k].vol * dot(out[k].v - vA, dot(sigma, g));
+    }
+    return {momentum, strain};
+}
+} // namespace
+
+TEST(GhostParticles, MirrorGhostsExchangeNoEnergyWithTheSoil) {
+    // docs/theory.md §8.1: the velocity gradient takes the mirror 2 vWall - vA, the adjoint of the
+    // stress term of ghosts carrying sigma_A, at any betaMax; Zhu's velocity stays in the viscosity
+    const Vec3 x{0.003, 0.013, 0}, vA{0.4, -0.3, 0};
+    for (const char* spec : {"slip noSlip; betaMax 1;", "slip noSlip; betaMax 1.5;", "slip noSlip; betaMax 4;"}) {
+        const auto [momentum, strain] = ghostPowers(spec, x, vA);
+        EXPECT_GT(std::abs(momentum), 1e-6) << spec;
+        EXPECT_NEAR(momentum + strain, 0.0, 1e-12 * std::abs(momentum)) << spec;
+    }
+    // Zhu's velocity in the gradient too: the balance is off by (2 - beta)/2 of the stress term's power
+    const auto [momentum, strain] = ghostPowers("slip noSlip; betaMax 1; gradientVelocity extrapolated;", x, vA);
+    EXPECT_NEAR(momentum + strain, 0.5 * momentum, 1e-12 * std::abs(momentum));
+    // the mirror velocity itself
+    EXPECT_NEAR(GhostParticles::mirrorVelocity(vA, {0, 0, 0}, {0, 1, 0}, true).x, -0.4, 1e-15);
+    const Vec3 free = GhostParticles::mirrorVelocity(vA, {0.1, 0.2, 0}, {0, 1, 0}, false);
+    EXPECT_NEAR(free.x, 0.4, 1e-15); // tangential kept
+    EXPECT_NEAR(free.y, 2 * 0.2 + 0.3, 1e-15); // normal mirrored about the wall's
 }
 
 TEST(RepulsiveBoundary, CoulombFrictionOpposesSlidingAndSticks) {

@@ -57,7 +57,7 @@ def regime_measured(d, dx):
 # t = 1 s), keyed by (a, dx [mm]): the deposit's centroid height ybar/ri and mean radius rbar/ri
 # of this build. GUARD_TOL is below what phi +- 1 deg moves them (README, "Regression guard"); at
 # a = 0.5 the mean radius moves less than that (most of the column stays), so only ybar is guarded.
-GUARD = {(0.5, 10.0): {'ybar': 0.185717}, (3.0, 10.0): {'ybar': 0.277076, 'rbar': 1.573836}}
+GUARD = {(0.5, 10.0): {'ybar': 0.188712}, (3.0, 10.0): {'ybar': 0.292847, 'rbar': 1.558041}}
 GUARD_TOL = 0.01
 
 

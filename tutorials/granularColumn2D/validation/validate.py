@@ -31,7 +31,7 @@ A = H0 / L0
 REF = {'Eq. 2-23 (1.6a)': L0 * (1 + 1.6 * A), 'Lagree 2011 (1.2a)': L0 * (1 + 1.2 * A)}
 TOE_FRACTION = 0.10      # the toe: the furthest point of the deposit at least 10 % of H0 thick
 # Regression guards, keyed by (dx [mm], t [s]) (tests/regression/granularColumn2DCoarse.sh)
-GUARD = {(5.0, 0.7): {'centroid': 0.132650, 'toe': 0.395789}}
+GUARD = {(5.0, 0.7): {'centroid': 0.132660, 'toe': 0.412076}}
 GUARD_TOL = 0.01
 EPS_UNDISTURBED = 1e-2   # accumulated plastic strain below 1 % counts as undisturbed (the release wave
                          # leaves ~1e-3 in the static wedge; the sheared band is > 0.1)

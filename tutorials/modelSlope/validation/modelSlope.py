@@ -183,12 +183,12 @@ def main():
     if guard and not sweep:
         T, psa = spectra['acc7']
         u11, T7 = low[-1, 0], T[np.argmax(psa)]
-        for label, value, want, tol in (('u11 [m]', u11, guard['u11'], GUARD_TOL_U * abs(guard['u11'] or 1)),
-                                        ('T7 [s]', T7, guard['T7'], GUARD_TOL_T)):
-            passed = want is not None and abs(value - want) <= tol
+        sgfcase.regression(variant + '.u11', u11)
+        sgfcase.regression(variant + '.T7', T7)
+        for passed, line in (sgfcase.guard('u11 [m]', u11, guard['u11'], GUARD_TOL_U),
+                             sgfcase.guard('T7 [s]', T7, guard['T7'], None, GUARD_TOL_T)):
             ok &= passed
-            lines.append('regression %s: %.6g against %s +- %.3g: %s' % (
-                label, value, want, tol, 'PASS' if passed else 'FAIL'))
+            lines.append(line)
     return sgfcase.finish(fig, ax, lines, ok, os.path.join(run, 'validation', 'modelSlope.png'),
                           result=os.path.join(run, 'validation', 'result.txt'))
 

@@ -33,7 +33,7 @@ import sgfcase  # noqa: E402
 RHO, K, G = 2842.0, 7.3e9, 2.8e9
 NAMES = ['MN1', 'MN2', 'surface 0.5 m', 'surface 1 m']
 GUARD = {0.04: {'MN1 peak': 7.76556e-06, 'MN2 peak': 1.659384e-06, 'MN1 quiet': 0.00891457, 'MN2 quiet': 0.0720945,
-               'MN2 rigid': 0.296123, 'Lamb 0.5 large': 0.175161, 'Lamb 1 large': 0.218631}}   # ./Allrun -dx 0.04
+               'MN2 rigid': 0.298883, 'Lamb 0.5 large': 0.175161, 'Lamb 1 large': 0.218631}}   # ./Allrun -dx 0.04
 GUARD_TOL = 1e-3
 
 

@@ -10,6 +10,7 @@ spreading (d_inf - d_i)/d_i, the quantity the fits give, the same runs are -7.8 
 Both measures are reported. The pass/fail is the regression guard of the coarse runs (GUARD).
 Writes validation/result.txt and validation/rectangularColumn.png.
 """
+import argparse
 import os
 import sys
 
@@ -25,8 +26,8 @@ STUDY = {'threeD': 0.139, 'twoD': 0.175}
 # Regression guards of the coarse runs (tests/regression/rectangularColumnCoarse.sh), keyed by
 # (case, dx [mm], t [s]): how far this build's deposit centroid moved, along x and down [m].
 # phi +- 1 deg moves the run-out by up to 3 %, not monotonically, and the centroid's shift and drop
-# by 2.8-6.8 % (README, "Regression guard"); GUARD_TOL is below that.
-GUARD = {('threeD', 4.0, 0.4): (0.0028966, 0.0026882), ('twoD', 2.0, 0.4): (0.0056969, 0.0040775)}
+# by 2.9-7.5 % (README, "Regression guard"); GUARD_TOL is below that.
+GUARD = {('threeD', 4.0, 0.4): (0.0027867, 0.0025644), ('twoD', 2.0, 0.4): (0.0055478, 0.0039693)}
 GUARD_TOL = 0.02
 
 
@@ -73,10 +74,16 @@ def sweep_plot(path):
 
 
 def main():
-    if len(sys.argv) == 3 and sys.argv[1] == '--sweep':
-        sweep_plot(sys.argv[2])
+    parser = argparse.ArgumentParser(description='rectangularColumn validation (run in the tutorial folder: '
+                                     'threeD/ and twoD/ hold the runs)')
+    parser.add_argument('--sweep', metavar='FILE', help='draw validation/speedError.png from a sweep table')
+    parser.add_argument('--no-guard', action='store_true',
+                        help='a variant of the case (Allrun -sensitivity): report only, no regression guard')
+    args = parser.parse_args()
+    if args.sweep:
+        sweep_plot(args.sweep)
         return 0
-    use_guard = '--no-guard' not in sys.argv[1:]   # (a variant of the case: Allrun -sensitivity)
+    use_guard = not args.no_guard
     plt = sgfcase.pyplot()
     ok = True
     fig, axs = plt.subplots(2, 1, figsize=(8, 5))

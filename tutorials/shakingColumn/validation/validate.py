@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.joi
     os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
 import sgfcase  # noqa: E402
 
-GUARD = {1.0: {'PGA': 1.224223, 'f1': 3.857143, 'H1': 72.47682}}   # dx: {key: value} (./Allrun -dx 1)
+GUARD = {1.0: {'PGA': 1.20429, 'f1': 3.857143, 'H1': 73.3074}}   # dx: {key: value} (./Allrun -dx 1)
 # The sweep's f1 against the closed form Vs/4H: measured -2.8, -1.2 and -2.0 % at dx 1, 0.5 and 0.25 m (README);
 # 4 % holds those and fails a frequency error of the sweep or of the column's stiffness of a few percent.
 SWEEP_F1_TOL = 0.04

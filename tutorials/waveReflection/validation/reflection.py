@@ -30,7 +30,7 @@ import sgfcase  # noqa: E402
 K, G, RHO = 7.3e9, 2.8e9, 2842.0
 SPEED = {'P': np.sqrt((K + 4 * G / 3) / RHO), 'S': np.sqrt(G / RHO)}
 GOAL = 0.03
-GUARD = {('P', 0.02): (6.0074e-02, 0.978957), ('S', 0.02): (7.9724e-02, 3.94306)}   # (R, E_inc) at dx 20 mm (README)
+GUARD = {('P', 0.02): (5.9254e-02, 0.978957), ('S', 0.02): (7.8560e-02, 3.94306)}   # (R, E_inc) at dx 20 mm (README)
 GUARD_TOL_R, GUARD_TOL_E = 0.01, 1e-3
 
 

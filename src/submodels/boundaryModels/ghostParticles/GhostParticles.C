@@ -6,22 +6,24 @@
 namespace sgf {
 
 GhostParticles::GhostParticles(const Dictionary& d, const std::string& name, double) : BoundaryModel(d, name) {
-    std::vector<std::string> allowed{"type", "slip", "betaMax", "removeAt"};
+    std::vector<std::string> allowed{"type", "slip", "betaMax", "gradientVelocity", "removeAt"};
     for (const auto& k : WallMotion::keywords()) allowed.push_back(k);
     d.checkKeywords(allowed);
     readMotion(d);
     noSlip_ = d.getWordOrDefault("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip";
     betaMax_ = d.getOrDefault<double>("betaMax", 1.5);
     if (betaMax_ < 1.0) d.error("betaMax", "betaMax must be >= 1");
+    mirrorGradient_ = d.getWordOrDefault("gradientVelocity", {"mirror", "extrapolated"}, "mirror") == "mirror";
 }
 
 std::vector<std::string> GhostParticles::notes() const {
-    if (!noSlip_ || betaMax_ >= 1.5) return {};
+    if (mirrorGradient_ || !noSlip_ || betaMax_ >= 1.5) return {};
     std::ostringstream b;
     b << betaMax_;
     return {"Warning: wall '" + name() + "': noSlip ghosts with betaMax " + b.str() +
-            " (< 1.5) let an elastic solid at rest grow noise from round-off; use betaMax 1.5 (the default)"
-            " or more (GhostParticles.H, tests/regression/ghostWallStability.sh)"};
+            " (< 1.5) and gradientVelocity extrapolated let an elastic solid at rest grow noise from round-off;"
+            " use gradientVelocity mirror (the default) or betaMax 1.5 or more (GhostParticles.H,"
+            " tests/regression/ghostWallStability.sh)"};
 }
 
 void GhostParticles::checkParticles(bool planar, const Dictionary& d) {
@@ -44,7 +46,8 @@ bool GhostParticles::partners(const ContactCentre& a, const WallParticles& w, co
         const double dA = r.x * nw.x + r.y * nw.y + r.z * nw.z - dB;
         WallPartner& p = out[k];
         // the wall particle's own velocity: the wall's, or omega x r on a rotating one
-        p.v = ghostVelocity(a.v, w.v[jj], nw, dA, dB, betaMax_, noSlip_, w.dMin);
+        p.vViscous = ghostVelocity(a.v, w.v[jj], nw, dA, dB, betaMax_, noSlip_, w.dMin);
+        p.v = mirrorGradient_ ? mirrorVelocity(a.v, w.v[jj], nw, noSlip_) : p.vViscous;
         p.rho = a.rho;
         p.c = a.c;
         p.vol = w.m[jj] / a.rho;

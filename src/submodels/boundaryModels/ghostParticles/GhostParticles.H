@@ -14,17 +14,29 @@ Description
     traction. (Copying sigma_A unmirrored at a free-slip wall feeds shear back
     into the wall particles and grows without bound: measured, see the
     granularColumn2D README.)
-    Stability (measured, tests/regression/ghostWallStability.sh): a ghost that
+    Two velocities (energy consistency, docs/theory.md §8.1). A ghost that
     carries sigma_A doubles A's stress in the pair force, so the momentum
     equation's wall term is 2 sigma_A . G_A / rho (G_A the sum of the ghosts'
-    kernel gradients). With beta = 1 (vB = vWall) the velocity gradient's wall
-    term is only -vA (x) G_A, not the adjoint of that force, and an elastic
-    solid at rest gains energy from round-off, whatever the time step.
-    beta = 2 makes the two terms adjoint; betaMax 1.5 keeps the solid at rest
-    (tests/regression/ghostWallStability.sh measures both).
+    kernel gradients); with vB = (1 - beta) vA the velocity gradient's wall
+    term is -beta vA (x) G_A, and the power the two exchange with the soil,
+    (2 - beta) V_A vA . sigma_A . G_A, is zero only at beta = 2. Carrying
+    (beta - 1) sigma_A instead would balance the power but not a uniform
+    stress. So the ghost has two velocities:
+      - in the continuity equation and the velocity gradient the mirror
+        (gradientVelocity mirror, the default): vB = 2 vWall - vA (noSlip;
+        freeSlip: the wall-normal part only), beta = 2 for every ghost, the
+        adjoint of the stress term whatever betaMax is;
+      - in the dissipative terms (the artificial viscosity, the velocity
+        smoothing) Zhu's extrapolation above, which can take energy out but
+        not put it in.
+    `gradientVelocity extrapolated` uses Zhu's velocity in every sum (the
+    formulation before); with betaMax 1 (vB = vWall) an elastic solid at rest
+    then gains energy from round-off, whatever the time step (betaMax 1.5 kept
+    it at rest over the test's 1.2 s). tests/regression/ghostWallStability.sh
+    measures both.
 
 Usage
-    floor { type ghostParticles; slip noSlip; betaMax 1.5; removeAt 1e30; }
+    floor { type ghostParticles; slip noSlip; betaMax 1.5; gradientVelocity mirror; removeAt 1e30; }
     piston { type ghostParticles; slip noSlip; velocity (0 -0.01 0); }   // a wall that moves
     footing                                                                // a velocity history:
     {                                                                      // piecewise linear,
@@ -34,9 +46,11 @@ Usage
 
     | keyword  | meaning                          | default |
     | slip     | noSlip or freeSlip               | noSlip  |
-    | betaMax  | cap of beta (Zhu et al.); keep it >= 1.5 for solids: with 1 the
-    |          | ghosts take the wall's velocity and an elastic solid at rest grows
-    |          | noise from round-off (Description; the solver warns) | 1.5 |
+    | betaMax  | cap of beta (Zhu et al.) in the dissipative terms | 1.5 |
+    | gradientVelocity | mirror or extrapolated: the ghost velocity in the continuity
+    |          | equation and the velocity gradient (Description: Two velocities);
+    |          | extrapolated with betaMax below 1.5 lets a solid at rest grow noise
+    |          | from round-off (the solver warns)                  | mirror |
     | removeAt | time at which the wall vanishes  | never   |
     | rotation | { origin (x y z); axis (ax ay az); omega w; rampTime tr; } rigid rotation
     |          | at w rad/s about the axis through origin (a vane blade), reached linearly
@@ -67,7 +81,7 @@ class GhostParticles : public BoundaryModel {
 public:
     GhostParticles(const Dictionary& d, const std::string& name, double dx);
     bool hasParticles() const override { return true; }
-    /// A warning for noSlip ghosts with betaMax below 1.5 (Description: Stability).
+    /// A warning for extrapolated noSlip ghosts with betaMax below 1.5 (Description: Two velocities).
     std::vector<std::string> notes() const override;
     bool partners(const ContactCentre& a, const WallParticles& w, const int* j, int n, WallPartner* out) const override;
     /// Planar walls that do not rotate.
@@ -84,8 +98,15 @@ public:
         return vA + ((1.0 - beta) * vnA + beta * vnW - vnA) * n;
     }
 
+    /// The mirror velocity of ghost B (beta = 2): 2 vWall - vA, or for freeSlip its wall-normal part.
+    static Vec3 mirrorVelocity(const Vec3& vA, const Vec3& vWall, const Vec3& n, bool noSlip) {
+        if (noSlip) return 2.0 * vWall - vA;
+        return vA + 2.0 * (dot(vWall, n) - dot(vA, n)) * n;
+    }
+
 private:
     bool noSlip_;
+    bool mirrorGradient_ = true; ///< gradientVelocity mirror
     double betaMax_;
     bool planar_ = true; ///< set by checkParticles
 };

@@ -68,13 +68,14 @@ template <int D> void ConservativeSmoothing::smooth(const NeighbourPass& pass) {
                 c.v = f.v[i];
                 c.rho = f.rho[i];
                 c.needStress = false;
+                c.needPushes = false; // a push is not smoothed
                 WallBuffers& buf = buffers[nb.thread];
                 gatherWallContacts(pass.walls, c, nb, buf);
                 for (int q = nb.soilEnd; q < nb.wallEnd; ++q) {
                     const int k = q - nb.soilEnd;
-                    if (!(buf.acts[k] & WallBuffers::partner)) continue; // a push is not smoothed
+                    if (!(buf.acts[k] & WallBuffers::partner)) continue;
                     const Vec3 r = f.x[i] - f.x[nb.j[q]];
-                    Vec3 e = buf.partners[k].v - f.v[i];
+                    Vec3 e = buf.partners[k].vViscous - f.v[i];
                     if (linear_) e -= gradientTimes(f, i, i, -1.0 * r);
                     dv += (buf.partners[k].vol * W(nb.r2[q])) * e;
                 }
