@@ -3,7 +3,7 @@
 # stress with its mean field removed and the full kernel gradient correction, 0.8 s (4 periods):
 # the first-mode period against the beam formula (T = 0.1906 s) is reported (+4.1 %; the plate as a
 # 2-D continuum swings at +2.8 %, README); the regression guard decides: the period within 1 % of
-# this build's 0.19845 s (E +-5 % moves it -2.4 / +2.6 %: README), the oscillation kept (damping ratio
+# this build's 0.19754 s (E +-5 % moves it -2.4 / +2.6 %: README), the oscillation kept (damping ratio
 # below 1 %; it gives 0.16 %), and no clumping (no two particles closer than half the spacing at
 # any written time).
 set -u
@@ -19,7 +19,7 @@ import os, sys
 sys.path.insert(0, os.path.join(os.environ['SGF_SOURCE_DIR'], 'etc', 'python'))
 import sgfcase
 period, err, zeta = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
-ok, line = sgfcase.guard('period [s]', period, 0.19845, 0.01)
+ok, line = sgfcase.guard('period [s]', period, 0.19754, 0.01)
 print('%s (%+.1f %% against Eq. B-3)' % (line, err))
 kept = 0 <= zeta < 1
 print('damping ratio %.2f %% (the oscillation kept: 0 to 1 %%): %s' % (zeta, 'PASS' if kept else 'FAIL'))

@@ -2,7 +2,7 @@
 # The stripFooting tutorial at dx = 12.2 cm (2 160 particles): a weightless phi = 0 clay under a
 # rigid rough footing pushed down with a velocity history; the footing pressure from the
 # wallLoads function object at 5 cm of settlement against Prandtl's (2 + pi) c is reported
-# (-2.1 %); the regression guard decides: the pressure within 2 % of this build's 347.5 kPa
+# (-1.2 %); the regression guard decides: the pressure within 2 % of this build's 350.6 kPa
 # (c +-5 % moves it +-4.95 %: README). Then the study's Chapter 4 case at 12.2 cm (Allrun -chapter4
 # 0.122: 2 cm/s, c 69 -> 27 kPa, Hp -2e3 kPa): the peak and the pressure at 5 cm of the softening
 # and viscoplastic clays within 2 % of this build's (c_f +5 % moves them more: README).

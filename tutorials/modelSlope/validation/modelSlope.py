@@ -36,8 +36,8 @@ SETTLED = 3.0          # s: the slope at rest under its weight, before the recor
 # potentiometer 11's displacement at the end [m] and accelerometer 7's highest spectral peak [s]. The runs
 # are deterministic, so the tolerances are tight; a 5 % change of the soft clay's peak strength moves the
 # displacement from -0.36 to -0.22 cm (README), well past them.
-GUARD = {('viscoplastic', 0.02, 12.0): {'u11': -0.0036353, 'T7': 0.09},
-         ('quietSides', 0.02, 12.0): {'u11': -0.0077161, 'T7': 0.09}}
+GUARD = {('viscoplastic', 0.02, 12.0): {'u11': -0.0036232, 'T7': 0.09},
+         ('quietSides', 0.02, 12.0): {'u11': -0.0077217, 'T7': 0.09}}
 SIDE_DRIFT = 1e-4      # m: the quiet side walls' static free field holds the soil beside them to this at SETTLED
 GUARD_TOL_U, GUARD_TOL_T = 0.02, 0.0051
 POTENTIOMETERS = ('No. 11 (face)', 'No. 12 (crest)', 'No. 16 (crest, back)')

@@ -23,11 +23,11 @@ Q_PRANDTL = (2 + np.pi) * C
 S_LIMIT = 0.05      # the limit pressure is read at 5 cm of settlement (the mechanism has formed)
 # Regression guard of the coarse run (tests/regression/stripFootingCoarse.sh, dx 12.2 cm), by run
 # name: this build's pressure at 5 cm [Pa]. c 5 % off moves it by 4.95 % (README), so GUARD_TOL fails it.
-GUARD = {'coarse': 347492.0}
+GUARD = {'coarse': 350590.5}
 GUARD_TOL = 0.02
 # ... and of the coarse Chapter 4 runs (./Allrun -chapter4 0.122 in the same test): the peak and q
 # at 5 cm of the softening and viscoplastic clays [Pa] (c_f 5 % off moves them more: README)
-GUARD4 = {'softening4-dx0.122-v0.02': (238516.0, 156607.0), 'viscoplastic4-dx0.122-v0.02': (269359.8, 171911.7)}
+GUARD4 = {'softening4-dx0.122-v0.02': (238780.0, 158230.0), 'viscoplastic4-dx0.122-v0.02': (270680.0, 173150.0)}
 
 
 def curve(path='postProcessing/footing/0/wallLoads.dat'):

@@ -61,13 +61,13 @@ Usage
     |          | taken from it (WallMotion.H)                       | (0 0 0) |
 
     Contact (BoundaryModel.H): a ghost is a partner in every SPH sum of the
-    soil particle, with the velocity above, the soil particle's density and
+    soil particle, with the two velocities above, the soil particle's density and
     sound speed, the volume m_B / rho_A, and A's stress (noSlip) or its mirror
     (freeSlip), likewise the artificial stress and the kernel correction.
     Planar walls that do not rotate keep the soil out of their plane
     (cloud/walls/PenetrationGuard.H). A wall made from a region (its particles
     carry no wall normal) needs `slip noSlip; betaMax 1;`: its ghosts then take
-    the wall's velocity.
+    the wall's velocity in the viscosity (and the mirror in the gradient).
 \*---------------------------------------------------------------------------*/
 #include "core/primitives/Vec3.H"
 #include "submodels/boundaryModels/BoundaryModel.H"
