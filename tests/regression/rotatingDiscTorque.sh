@@ -13,7 +13,8 @@
 # 2.5 mm (with Zhu's velocity also in the gradient, `gradientVelocity extrapolated`: -15.6 % and
 # -7.1 %; with that and betaMax 1, the ghosts taking the wall's velocity: -20.5 % and -13.8 %; a
 # layer about h thick lags behind each wall). The test asks for errors within 12 % at 5 mm and 6 %
-# at 2.5 mm, the second at most 0.6 times the first (the error shrinks with the spacing).
+# at 2.5 mm, the second at most 0.6 times the first (the error shrinks with the spacing): above the
+# mirror's error, below the extrapolated formulation's, so a return to it fails the test.
 set -u
 . "$(dirname "$0")/caseTools.bash"
 discRun() {  # discRun DX CASE: prepare and run the disc at spacing DX [m] in CASE
