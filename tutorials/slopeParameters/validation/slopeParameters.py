@@ -62,7 +62,11 @@ def result_of(run):
     """The numbers of one run's validation/result.txt: u11 [cm], its time, Newmark [cm], energy error [%],
     cost [s]; None where the run has no result yet."""
     path = os.path.join(run, 'validation', 'result.txt')
+    failed = os.path.join(run, 'validation', 'failed.txt')
     if not os.path.exists(path):
+        if os.path.exists(failed):   # Allrun: the run stopped; the reason is its row
+            return dict(failed=open(failed).read().strip() or 'sphGeoFoam failed (see its log)', u11=float('nan'),
+                        t=float('nan'), newmark=float('nan'), energy=float('nan'), cost=float('nan'))
         return None
     text = open(path).read()
     u = re.search(r'potentiometer No\. 11 \(face\): (-?[0-9.]+) cm at ([0-9.]+) s', text)
@@ -125,25 +129,32 @@ def write_study(study, rows, out_dir):
     fig, ax = plt.subplots(figsize=(7, 4.4))
     tm = None
     for x, series, end, dx, run, r in sorted(rows, key=lambda q: (q[1], number(q[0]), -q[3])):
+        if 'failed' in r:
+            lines.append('%s %s %g %g %d failed: %s %s' % (series, x, 100 * dx, end, particles(run), r['failed'], run))
+            continue
         lines.append('%s %s %g %g %d %.4f %.2f %.3g %.0f %s' % (series, x, 100 * dx, end, particles(run), r['u11'],
                                                                 r['newmark'], r['energy'], r['cost'], run))
         if study != 'periodRatio':
             tu, _, low = modelSlope.potentiometers(run)
-            ax.plot(tu, 100 * low[:, 0], label='%s %s %s%s' % (series, xlabel.split(' [')[0], x,
-                                                                '' if study == 'spacing' else ', dx %g cm' % (100 * dx)))
+            ax.plot(tu, 100 * low[:, 0], label='%s %s %s%s%s' % (
+                series, xlabel.split(' [')[0], x, '' if study == 'spacing' else ', dx %g cm' % (100 * dx),
+                '' if end == 32 else ', to %g s (the coarse test)' % end))
     for series in sorted({q[1] for q in rows}):
         for key in sorted({(q[2], q[3]) for q in rows if q[1] == series}):
             same = [q for q in rows if q[1] == series and (q[2], q[3]) == key and study != 'spacing']
             if study == 'spacing':
                 same = [q for q in rows if q[1] == series and q[2] == key[0]]
+            same = [q for q in same if 'failed' not in q[5]]
             if len(same) > 1:
                 lines.append('spread %s (endTime %g s%s): |u11| from %.3f to %.3f cm, (max - min) / max = %.1f %%' % (
                     series, key[0], '' if study == 'spacing' else ', dx %g cm' % (100 * key[1]),
                     min(abs(q[5]['u11']) for q in same), max(abs(q[5]['u11']) for q in same),
                     100 * spread([q[5]['u11'] for q in same])))
-    if study == 'periodRatio':
-        tm = tm_of_input(rows[0][4])
-        pts = sorted((4 * H_SLIDE / float(q[0]), -q[5]['u11'], q[5]['newmark']) for q in rows)
+    done = [q for q in rows if 'failed' not in q[5]]
+    done = [q for q in done if q[2] == 32] or done   # the whole motion's runs, where there are any
+    if study == 'periodRatio' and done:
+        tm = tm_of_input(done[0][4])
+        pts = sorted((4 * H_SLIDE / float(q[0]), -q[5]['u11'], q[5]['newmark']) for q in done)
         for ts, u, _ in pts:
             lines.append('Ts %.4f s: Ts/Tm %.3f (the study\'s Tm %g s), %.3f (this input\'s Tm %.3f s); '
                          'displacement %.3f cm' % (ts, ts / TM_STUDY, TM_STUDY, ts / tm, tm, u))
@@ -155,8 +166,8 @@ def write_study(study, rows, out_dir):
         ax.axhline(NEWMARK_STUDY, color='k', ls=':', lw=0.8, label='Wartman et al. 2001 (3.01 cm)')
         ax.set(xlabel='period ratio Ts / Tm', ylabel='permanent displacement away from the slope [cm]')
     else:
-        ax.axhline(-rows[0][5]['newmark'], color='k', lw=0.8, ls=':',
-                   label='Newmark rigid block (%.2f cm)' % rows[0][5]['newmark'])
+        newmark = max((q[5]['newmark'] for q in rows if 'failed' not in q[5]), default=float('nan'))
+        ax.axhline(-newmark, color='k', lw=0.8, ls=':', label='Newmark rigid block (%.2f cm)' % newmark)
         ax.set(xlabel='t [s]', ylabel='potentiometer 11, horizontal [cm]')
     ax.set_title('slopeParameters: %s' % title, fontsize=9)
     sgfcase.finish(fig, [ax], lines, True, os.path.join(out_dir, study + '.png'),
@@ -185,7 +196,7 @@ def main():
                     'breaks it' if want and abs(u - want) > GUARD_TOL * abs(want) else 'within it'))
             continue
         x, series = axis_value(m.group('study'), m.group('label'), dx)
-        end = float(m.group('end') or r['t'])
+        end = float(m.group('end') or 32)   # Allrun: a run to another end has -t<end> in its name
         found.setdefault(m.group('study'), []).append((x, series, end, dx, run, r))
         if coarse:     # a -coarse run: its guard
             u = r['u11'] / 100
