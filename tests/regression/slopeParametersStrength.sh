@@ -1,8 +1,8 @@
 #!/bin/bash
 # The slopeParameters tutorial, coarse (./Allrun -coarse STUDY...: dx 2 cm to 10 s, through the record's
 # strongest pulses): one point of each of Chen (2013) Chapter 4's studies, each with its regression guard
-# on potentiometer 11 (validation/slopeParameters.py GUARD; README: a 5 % higher peak strength of the soft
-# clay breaks every guard). This script runs the strength studies; slopeParametersModel.sh sources it
+# on potentiometer 11 (validation/slopeParameters.py GUARD; README: the soft clay 5 % stronger, peak and
+# residual, breaks every guard). This script runs the strength studies; slopeParametersModel.sh sources it
 # for the others, so that ctest -j 2 runs the two halves side by side. The tutorial reads ../modelSlope,
 # so both tutorials are copied.
 set -u
