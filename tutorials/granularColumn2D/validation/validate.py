@@ -53,8 +53,13 @@ def analyse(dx_mm):
     und = eps < EPS_UNDISTURBED
     und_top = x[und, 1].max() + 0.5 * dx if und.any() else 0.0
     und_right = x[und & (x[:, 1] > H0 - 2 * dx), 0].max() if (und & (x[:, 1] > H0 - 2 * dx)).any() else 0.0
+    # the undisturbed wedge's edge: its furthest particle (+ dx/2) on the floor row and at y = 3 cm
+    def und_edge(sel):
+        return x[und & sel, 0].max() + 0.5 * dx if (und & sel).any() else 0.0
+    und_floor = und_edge(x[:, 1] < 1.5 * dx)
+    und_3cm = und_edge(abs(x[:, 1] - 0.03) < 0.75 * dx)
     res = dict(time=t[-1][0], n=len(x), centroid=x[:, 0].mean(), front=front, front_any=front_any, toe=toe[TOE_FRACTION], toe5=toe[0.05], height=height, und_frac=und.mean(),
-               und_top=und_top, und_right=und_right, wall=sgfcase.wall_time())
+               und_top=und_top, und_right=und_right, und_floor=und_floor, und_3cm=und_3cm, wall=sgfcase.wall_time())
     return c, res
 
 
@@ -123,6 +128,7 @@ def main():
     print('  deposit height %.4f m (initial %.3f m), centroid x %.5f m (initial %.3f m)' % (r['height'], H0, r['centroid'], 0.5 * L0))
     print('  undisturbed zone (epsilonP < %g): %.1f %% of the particles, top at %.4f m (initial height %.3f m),'
           ' reaching x = %.4f m along the top' % (EPS_UNDISTURBED, 100 * r['und_frac'], r['und_top'], H0, r['und_right']))
+    print('  its edge meets the floor at x = %.4f m and y = 3 cm at x = %.4f m' % (r['und_floor'], r['und_3cm']))
     for key in ('n', 'centroid', 'front', 'toe', 'toe5', 'front_any', 'height', 'und_frac', 'und_top', 'und_right'):
         sgfcase.regression(key, r[key])
     ref = REF['Eq. 2-23 (1.6a)']
