@@ -54,6 +54,9 @@ void printRunSummary(const SphCloud& cloud, long steps, double clock) {
     if (cloud.nWallCorrections() > 0)
         std::printf("Soil particles put back out of a wall: %ld times (PenetrationGuard.H)\n",
                     cloud.nWallCorrections());
+    if (cloud.nDensityFloorHits() > 0)
+        std::printf("Soil densities held at the floor (densityFloor %g of rho0): %ld particle-steps\n",
+                    cloud.densityFloor(), cloud.nDensityFloorHits());
     printBusy("Pair loop", pt.interactionThreads);
     // (every constitutive update of the run; its ranges follow its own measured times)
     printBusy("Constitutive update", pt.constitutiveThreads);

@@ -12,9 +12,10 @@ namespace sgf {
 SphCloud::SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom, const CloudData& soil,
                    const CloudData* walls)
     : name_(name), geom_(geom) {
-    props.checkKeywordsAllowingVariables(
-        {"FoamFile", "kernel", "smoothingLengthRatio", "integrator", "artificialViscosity", "gravity", "neighbourSkin",
-         "forceCourant", "materials", "boundaries", "tensileInstability", "kernelGradientCorrection", "surfaceLoads"});
+    props.checkKeywordsAllowingVariables({"FoamFile", "kernel", "smoothingLengthRatio", "integrator",
+                                          "artificialViscosity", "gravity", "neighbourSkin", "forceCourant",
+                                          "densityFloor", "materials", "boundaries", "tensileInstability",
+                                          "kernelGradientCorrection", "surfaceLoads"});
     if (geom_.dim != 2 && geom_.dim != 3) throw InputError("dimension must be 2 or 3");
     if (!(geom_.spacing > 0)) throw InputError("particle spacing must be positive");
     const double ratio = props.getOrDefault<double>("smoothingLengthRatio", 1.2);
@@ -45,6 +46,9 @@ SphCloud::SphCloud(const std::string& name, const Dictionary& props, const Cloud
     skin_ = props.getOrDefault<double>("neighbourSkin", 0.25) * kernel_->cutoff();
     if (skin_ < 0) props.error("neighbourSkin", "skin must be >= 0");
     forceCourant_ = props.getOrDefault<double>("forceCourant", 0.25);
+    densityFloorRatio_ = props.getOrDefault<double>("densityFloor", 0.1);
+    if (!(densityFloorRatio_ >= 0 && densityFloorRatio_ < 1))
+        props.error("densityFloor", "expected a fraction of the material's density in [0, 1) (0: no floor)");
 
     readSoil(soil);
     setupMaterials(props);
@@ -65,6 +69,7 @@ void SphCloud::setupMaterials(const Dictionary& props) {
         m.model->addState(f_);
         soundSpeed_.push_back(m.model->waveSpeed(m.model->rho0()));
         shearSpeed_.push_back(std::sqrt(m.model->elastic().G / m.model->rho0()));
+        rhoFloor_.push_back(densityFloorRatio_ * m.model->rho0());
         materials_.push_back(std::move(m));
     }
     f_.addScalar("epsilonP"); // written for every material (zero where elastic)

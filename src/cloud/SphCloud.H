@@ -27,6 +27,8 @@ Usage (constant/cloudProperties)
     gravity              (0 -9.81 0);
     neighbourSkin        0.25;     // of the support radius
     forceCourant         0.25;     // dt <= forceCourant sqrt(h/|a|)
+    densityFloor         0.1;      // rho >= 0.1 rho0: a particle alone among walls keeps a volume
+                                   // (SphCloudStep.C, docs/theory.md §2); 0: no floor
     materials  { sand { type druckerPrager; rho 2650; K 0.7e6; nu 0.3; phi 19.8; } }
     boundaries { floor { type ghostParticles; } gate { type ghostParticles; removeAt 0.1; } }
     tensileInstability { type artificialStress; epsilon 0.3; n 4; }   // optional; default none
@@ -156,6 +158,8 @@ public:
     long nNeighbourBuilds() const { return nl_.nBuilds(); }
     /// Times a soil particle was put back out of a wall (PenetrationGuard.H).
     long nWallCorrections() const { return wallCorrections_; }
+    long nDensityFloorHits() const { return densityFloorHits_; }
+    double densityFloor() const { return densityFloorRatio_; }
     /// Particles in tension at the last evaluation (artificial stress only).
     long nTensile() const { return nTensile_; }
     /// Load that the soil puts on a wall (Walls::load: docs/theory.md Eq. 9.1).
@@ -231,16 +235,26 @@ private:
         bool boundsValid = false; ///< cMax, aMax, vMax, finite are those of the state now
         double cMax = 0, aMax = 0, vMax = 0, kinetic = 0;
         bool finite = true;
+        long held = 0; ///< kicks that held a density at the floor
         bool movedKnown = false; ///< moved answers needsRebuild for the positions now
         bool moved = false;
     };
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
-    void kickRange(double dt, long b, long e);
-    /// One particle's kick (v, rho) and drift (x, then out of a wall plane: returns 1 if put back).
-    void kickOne(long i, double dt) {
+    long kickRange(double dt, long b, long e);
+    void countDensityFloor(const std::vector<long>& threadHeld); ///< densityFloorHits_, and a line the first time
+    /// One particle's kick (v, rho: returns 1 if rho was held at the density floor) and drift
+    /// (x, then out of a wall plane: returns 1 if put back).
+    int kickOne(long i, double dt) {
         f_.v[i] += dt * f_.dvdt[i];
-        f_.rho[i] += dt * f_.drhodt[i];
+        double& rho = f_.rho[i];
+        rho += dt * f_.drhodt[i];
+        const double floor = rhoFloor_[f_.material[i]];
+        if (rho < floor) { // (a NaN is no less: the run's guard sees it)
+            rho = floor;
+            return 1;
+        }
+        return 0;
     }
     int driftOne(long i, double dt, bool guard) {
         f_.x[i] += dt * f_.v[i];
@@ -276,6 +290,9 @@ private:
     SoilTractions::StateOf soilState() const; ///< a soil particle at the evaluation time, for tractions_
     NeighbourList nl_;
     long wallCorrections_ = 0;
+    double densityFloorRatio_ = 0.1; ///< densityFloor: rho >= this times rho0 of the particle's material
+    std::vector<double> rhoFloor_; ///< per material: densityFloorRatio_ rho0
+    long densityFloorHits_ = 0; ///< particle-steps held at the floor
     ThreadBalance balance_;
     std::vector<PackedParticle<2>> pack2_;
     std::vector<PackedParticle<3>> pack3_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace sgf {
@@ -12,8 +13,27 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 } // namespace
 
-void SphCloud::kickRange(double dt, long b, long e) {
-    for (long i = b; i < e; ++i) kickOne(i, dt);
+long SphCloud::kickRange(double dt, long b, long e) {
+    long held = 0;
+    for (long i = b; i < e; ++i) held += kickOne(i, dt);
+    return held;
+}
+
+void SphCloud::countDensityFloor(const std::vector<long>& threadHeld) {
+    // The density floor (cloudProperties densityFloor, docs/theory.md §2). A particle that has only
+    // walls and images of itself round it, sliding along a wall or leaving it, loses density
+    // through the walls' term of the continuity equation, m_B (v_A - v_B) . grad W, with no
+    // soil partner to balance it, and at zero density its volume m/rho and sigma/rho^2 are
+    // infinite. The flows' own particles stay far above the floor (the thinnest fronts of the
+    // granular tutorials reach about 0.43 rho0).
+    long held = 0;
+    for (long h : threadHeld) held += h;
+    if (held > 0 && densityFloorHits_ == 0)
+        std::printf(
+            "Cloud %s: a particle reached the density floor (densityFloor %g: rho >= %g rho0 of its material) and is held "
+            "there; the run's summary counts such steps\n",
+            name_.c_str(), densityFloorRatio_, densityFloorRatio_);
+    densityFloorHits_ += held;
 }
 
 void SphCloud::updateThreadStress(int t, double dt) {
@@ -32,7 +52,9 @@ void SphCloud::sizeStressTimers() {
 void SphCloud::kick(double dt) {
     Stopwatch sw(times_.integration);
     checks_.boundsValid = false;
-    forSoilRanges([&](int, long b, long e) { kickRange(dt, b, e); });
+    std::vector<long> threadHeld(ranges().size(), 0);
+    forSoilRanges([&](int t, long b, long e) { threadHeld[t] += kickRange(dt, b, e); });
+    countDensityFloor(threadHeld);
 }
 
 void SphCloud::updateStress(double dt) {
@@ -140,6 +162,11 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     });
     const double masterStress = times_.constitutiveThreads[0] - stress0;
     for (long h : threadHits) wallCorrections_ += h;
+    {
+        std::vector<long> threadHeld(threadChecks.size(), 0);
+        for (std::size_t t = 0; t < threadChecks.size(); ++t) threadHeld[t] = threadChecks[t].held;
+        countDensityFloor(threadHeld);
+    }
     // the next step's stable step and rebuild check (max and or: the same for any split)
     checks_ = StepChecks{};
     checks_.boundsValid = true;
@@ -199,7 +226,7 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     long hits = 0;
     bool bad = false; // a NaN fails every comparison: !(x < inf) catches it with inf itself
     for (long i = b; i < e; ++i) {
-        kickOne(i, dtKick);
+        s.held += kickOne(i, dtKick);
         hits += driftOne(i, dtDrift, guard);
         if (i < nb) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
         const double v2 = mag2(f_.v[i]), a2 = mag2(f_.dvdt[i]);
