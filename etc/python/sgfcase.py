@@ -21,6 +21,7 @@ import glob
 import os
 import re
 import struct
+import time
 
 import numpy as np
 
@@ -162,13 +163,22 @@ def cpu_seconds(run):
 
 def wall_time(log='log.sphGeoFoam'):
     """The run's wall time [s]: the last ClockTime of a solver log (nan when there is none), plus that of
-    each earlier part LOG.part<N> left by a run restarted from its latest time."""
+    each earlier part LOG.part<N> left by a run restarted from its latest time. A part that was stopped
+    before its summary (killed, or the machine went down) counts from the start in its header
+    (`Date : Mon DD YYYY HH:MM:SS`) to its file's last change."""
     def last_clock(path):
         try:
-            m = re.findall(r'ClockTime = ([0-9.]+)', open(path).read())
-            return float(m[-1]) if m else float('nan')
+            text = open(path).read()
         except OSError:
             return float('nan')
+        m = re.findall(r'ClockTime = ([0-9.]+)', text)
+        if m:
+            return float(m[-1])
+        start = re.search(r'^Date *: *(\w{3} +\d+ \d{4} \d\d:\d\d:\d\d)', text, re.M)
+        if not start or path == log:
+            return float('nan')
+        t0 = time.mktime(time.strptime(' '.join(start.group(1).split()), '%b %d %Y %H:%M:%S'))
+        return max(os.path.getmtime(path) - t0, 0.0)
     return last_clock(log) + sum(last_clock(p) for p in glob.glob(glob.escape(log) + '.part[0-9]*'))
 
 
