@@ -20,7 +20,9 @@ etc/bashrc sets, or else the project that holds the script: tutorials/<name>/val
 import glob
 import os
 import re
+import shutil
 import struct
+import sys
 import time
 
 import numpy as np
@@ -111,6 +113,15 @@ def read_dat(path):
     """A table of numbers (a function object's .dat, a validation/*.txt) as a 2-D array, one row a
     line; blank lines and lines starting with '#' are left out."""
     return np.array(read_rows(path), dtype=float)
+
+
+def suite_app(name):
+    """The name of a suite application to run, once it is known to be on PATH; else the script stops
+    with one line saying how to put it there (a validation run outside its tutorial's Allrun)."""
+    if shutil.which(name) is None:
+        sys.exit('%s: the suite application %s is not on PATH: source etc/bashrc of the suite first'
+                 % (os.path.basename(sys.argv[0]), name))
+    return name
 
 
 def entry(path, key, default=None):

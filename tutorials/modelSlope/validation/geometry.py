@@ -24,7 +24,7 @@ GAUGES = {'accelerometers': ('No. 6', 'No. 7'), 'potentiometers': ('No. 11', 'No
 
 
 def gauge_locations(case, name):
-    text = subprocess.run(['sgfDictionary', '-dict', os.path.join(case, 'system', 'controlDict'), '-entry',
+    text = subprocess.run([sgfcase.suite_app('sgfDictionary'), '-dict', os.path.join(case, 'system', 'controlDict'), '-entry',
                            'functions/%s/probeLocations' % name], capture_output=True, text=True,
                           check=True).stdout
     numbers = [float(w) for w in text.replace('(', ' ').replace(')', ' ').split()]

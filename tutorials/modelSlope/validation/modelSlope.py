@@ -47,7 +47,7 @@ ACCELEROMETERS = ('No. 6', 'No. 7')
 def entry(run, key):
     """An entry of the table's motion in RUN/constant/cloudProperties (the base wall's), evaluated by
     sgfDictionary; None where there is none."""
-    out = subprocess.run(['sgfDictionary', '-case', run, '-dict', os.path.join(run, 'constant', 'cloudProperties'),
+    out = subprocess.run([sgfcase.suite_app('sgfDictionary'), '-case', run, '-dict', os.path.join(run, 'constant', 'cloudProperties'),
                           '-entry', 'boundaries/base/motion/' + key], capture_output=True, text=True)
     return out.stdout.strip().strip('"') if out.returncode == 0 else None
 

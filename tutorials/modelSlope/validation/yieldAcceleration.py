@@ -34,6 +34,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get('SGF_PROJECT_DIR') or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'etc', 'python'))   # etc/python: sgfcase
+import sgfcase  # noqa: E402
+
 RHO, GRAVITY = 1390.0, 9.81
 STRENGTH = {'peak': {'soft': 2.68e3, 'stiff': 5.90e3}, 'residual': {'soft': 1.77e3, 'stiff': 4.03e3}}
 KEYS = ('Hb', 'Hs', 'face', 'back', 'L', 'xToe', 'xCrest', 'xBackTop', 'xBackFoot', 'yTop')
@@ -41,8 +45,8 @@ KEYS = ('Hb', 'Hs', 'face', 'back', 'L', 'xToe', 'xCrest', 'xBackTop', 'xBackFoo
 
 def dictionary_entry(path, key):
     """One number of a dictionary, its #include and #eval entries resolved by sgfDictionary."""
-    text = subprocess.run(['sgfDictionary', '-dict', path, '-entry', key], capture_output=True, text=True,
-                          check=True).stdout
+    text = subprocess.run([sgfcase.suite_app('sgfDictionary'), '-dict', path, '-entry', key],
+                          capture_output=True, text=True, check=True).stdout
     return float(text.split()[0])
 
 

@@ -101,7 +101,7 @@ def axis_value(study, label, dx):
 def tm_of_input(run):
     """This input's mean period (motionInfo on the table's processed record), in model seconds."""
     args, _, _ = modelSlope.motion_options(run)
-    out = subprocess.run(['motionInfo'] + args + ['-noPlot', '-name', 'slopeParametersTm'], cwd=run,
+    out = subprocess.run([sgfcase.suite_app('motionInfo')] + args + ['-noPlot', '-name', 'slopeParametersTm'], cwd=run,
                          capture_output=True, text=True).stdout
     m = re.search(r'Tm\s+([0-9.eE+-]+) s', out)
     return float(m.group(1)) if m else float('nan')
