@@ -242,7 +242,7 @@ private:
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     long kickRange(double dt, long b, long e);
-    void countDensityFloor(const std::vector<long>& threadHeld); ///< densityFloorHits_, and a line the first time
+    void countDensityFloor(long held); ///< adds to densityFloorHits_; a line the first time
     /// One particle's kick (v, rho: returns 1 if rho was held at the density floor) and drift
     /// (x, then out of a wall plane: returns 1 if put back).
     int kickOne(long i, double dt) {

@@ -19,15 +19,13 @@ long SphCloud::kickRange(double dt, long b, long e) {
     return held;
 }
 
-void SphCloud::countDensityFloor(const std::vector<long>& threadHeld) {
+void SphCloud::countDensityFloor(long held) {
     // The density floor (cloudProperties densityFloor, docs/theory.md §2). A particle that has only
     // walls and images of itself round it, sliding along a wall or leaving it, loses density
     // through the walls' term of the continuity equation, m_B (v_A - v_B) . grad W, with no
     // soil partner to balance it, and at zero density its volume m/rho and sigma/rho^2 are
     // infinite. The flows' own particles stay far above the floor (the thinnest fronts of the
     // granular tutorials reach about 0.43 rho0).
-    long held = 0;
-    for (long h : threadHeld) held += h;
     if (held > 0 && densityFloorHits_ == 0)
         std::printf(
             "Cloud %s: a particle reached the density floor (densityFloor %g: rho >= %g rho0 of its material) and is held "
@@ -54,7 +52,9 @@ void SphCloud::kick(double dt) {
     checks_.boundsValid = false;
     std::vector<long> threadHeld(ranges().size(), 0);
     forSoilRanges([&](int t, long b, long e) { threadHeld[t] += kickRange(dt, b, e); });
-    countDensityFloor(threadHeld);
+    long held = 0;
+    for (long h : threadHeld) held += h;
+    countDensityFloor(held);
 }
 
 void SphCloud::updateStress(double dt) {
@@ -162,17 +162,14 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     });
     const double masterStress = times_.constitutiveThreads[0] - stress0;
     for (long h : threadHits) wallCorrections_ += h;
-    {
-        std::vector<long> threadHeld(threadChecks.size(), 0);
-        for (std::size_t t = 0; t < threadChecks.size(); ++t) threadHeld[t] = threadChecks[t].held;
-        countDensityFloor(threadHeld);
-    }
     // the next step's stable step and rebuild check (max and or: the same for any split)
     checks_ = StepChecks{};
     checks_.boundsValid = true;
     checks_.movedKnown = nl_.nBuilds() > 0 && nl_.positionsAtBuild().size() >= f_.nSoil + f_.nWall;
     checks_.moved = walls_.movedFar();
+    long held = 0;
     for (const StepChecks& c : threadChecks) {
+        held += c.held;
         checks_.cMax = std::max(checks_.cMax, c.cMax);
         checks_.aMax = std::max(checks_.aMax, c.aMax);
         checks_.vMax = std::max(checks_.vMax, c.vMax);
@@ -180,6 +177,7 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
         checks_.finite = checks_.finite && c.finite;
         checks_.moved = checks_.moved || c.moved;
     }
+    countDensityFloor(held);
     const double total = wallClock() - t0;
     const double stress = masterTotal > 0 ? total * masterStress / masterTotal : 0.0;
     times_.constitutive += stress;
@@ -223,10 +221,10 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     bool moved = nb < e;
     double cMax = 0, a2Max = 0, mv2 = 0;
     std::vector<double> v2Max(soundSpeed_.size(), -1.0);
-    long hits = 0;
+    long hits = 0, held = 0;
     bool bad = false; // a NaN fails every comparison: !(x < inf) catches it with inf itself
     for (long i = b; i < e; ++i) {
-        s.held += kickOne(i, dtKick);
+        held += kickOne(i, dtKick);
         hits += driftOne(i, dtDrift, guard);
         if (i < nb) moved |= mag2(f_.x[i] - xBuild[i]) > lim2;
         const double v2 = mag2(f_.v[i]), a2 = mag2(f_.dvdt[i]);
@@ -248,6 +246,7 @@ long SphCloud::advanceRange(double dtKick, double dtDrift, long b, long e, bool 
     s.vMax = std::sqrt(v2All);
     s.kinetic = 0.5 * mv2;
     s.finite = !bad;
+    s.held = held;
     return hits;
 }
 
