@@ -26,6 +26,12 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
         gravity += f_.m[i] * dot(gravity_, v[i]);
         stress += f_.m[i] * rho * ddot(P, f_.strainRate[i]); // V sigma : D with V = m / rho, sigma = rho^2 P
     }
+    if (midStepStress_) { // D of the step's middle (kickDriftKick): the stress of the middle, (sigma^n + sigma^{n+1})/2
+        double after = 0;
+#pragma omp parallel for reduction(+ : after) schedule(static)
+        for (long i = 0; i < n; ++i) after += (f_.m[i] / f_.rho[i]) * ddot(f_.sigma[i], f_.strainRate[i]);
+        stress = 0.5 * (stressPowerBefore_ + after);
+    }
     e.kinetic = kinetic, e.gravity = gravity, e.stress = stress;
     e.elastic = elasticEnergy();
     bool inviscidRates = false; // energyScratch_.dvdt: the rates without the viscosity

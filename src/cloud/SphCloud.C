@@ -140,8 +140,9 @@ void SphCloud::ensureNeighbours() {
     images_.refresh(f_);
 }
 
-void SphCloud::computeRatesAhead(double dt) {
+void SphCloud::evaluateRates(double dt, RatesPart part) {
     ratesValid_ = true;
+    ratesFromRestart_ = false;
     checks_.boundsValid = false; // new rates
     ensureNeighbours();
     // sigma to the evaluation time through the constitutive model, as the step's own update
@@ -155,13 +156,14 @@ void SphCloud::computeRatesAhead(double dt) {
             packState(pack3_, dt);
         else
             packState(pack2_, dt);
-        pairStressTensors(dt);
+        const bool force = part != RatesPart::velocityGradient; // (the loads and pair stresses act on a)
+        if (force) pairStressTensors(dt);
         // (the mean weight only while the pair-stress term runs: some particle has a tensor)
-        if (kernelCorrection_ == 2 || (tensile_->removesMeanWeight() && nTensile_ > 0)) correctionPass();
-        momentumSums();
+        if (kernelCorrection_ == 2 || (force && tensile_->removesMeanWeight() && nTensile_ > 0)) correctionPass();
+        momentumSums(part);
         ratesTime_ = walls_.clock(); // the time of the walls' and the soil's positions
-        if (!surfaceLoads_.empty()) surfaceLoads_.addTo(f_, ratesTime_);
-        if (!tractions_.empty()) tractions_.addTo(f_, soilState(), ratesTime_);
+        if (force && !surfaceLoads_.empty()) surfaceLoads_.addTo(f_, ratesTime_);
+        if (force && !tractions_.empty()) tractions_.addTo(f_, soilState(), ratesTime_);
     }
     if (dt > 0) unpredictStress();
     followBalance();
@@ -264,9 +266,10 @@ MomentumInput SphCloud::momentumInput(const WallContacts& walls, ParticleFields&
     return in;
 }
 
-void SphCloud::momentumSums() {
+void SphCloud::momentumSums(RatesPart part) {
     const WallContacts walls = wallContacts();
     MomentumInput in = momentumInput(walls, f_);
+    in.part = part == RatesPart::all ? ratesAll : part == RatesPart::force ? ratesForce : ratesVelocityGradient;
     times_.interactionThreads.resize(std::max<std::size_t>(times_.interactionThreads.size(), ranges().size() - 1), 0.0);
     times_.interactionWork.resize(times_.interactionThreads.size(), 0.0);
     in.timing.busy = &times_.interactionThreads;
@@ -282,6 +285,11 @@ std::vector<std::string> SphCloud::evolve(double t, double dt) {
         nl_ = NeighbourList(); // force a rebuild
         checks_ = StepChecks{};
         wallsPacked_ = false;
+        // rates read with a restart were evaluated without the walls that the run had removed
+        // before that time (a restart reads every wall again): they still hold
+        bool before = ratesFromRestart_;
+        for (const std::string& w : removed) before = before && walls_.removeAt(w) + 1e-12 < t;
+        if (!before) integrator_->stateChanged();
     }
     walls_.startStep(t, dt);
     if (walls_.setTime(t + 0.5 * dt, f_)) wallsPacked_ = false; // prescribed motion at the step's middle
@@ -290,6 +298,7 @@ std::vector<std::string> SphCloud::evolve(double t, double dt) {
         Stopwatch sw(times_.integration);
         const WallContacts walls = wallContacts();
         tensile_->beforeStep(NeighbourPass{f_, nl_, ranges(), *kernel_, walls, geom_.dim});
+        integrator_->stateChanged();
     }
     integrator_->step(*this, dt);
     return removed;

@@ -122,8 +122,11 @@ public:
     void computeRates() override { computeRatesAhead(0.0); }
     /// Rates at v, rho, sigma predicted dt ahead: v and rho in the packed neighbour records,
     /// sigma by the constitutive model (so the predicted stress is admissible), then restored.
-    void computeRatesAhead(double dt) override;
+    void computeRatesAhead(double dt) override { evaluateRates(dt, RatesPart::all); }
+    void computeRatesPart(RatesPart part) override { evaluateRates(0.0, part); }
     void kick(double dt) override;
+    void kickVelocity(double dt) override;
+    void advanceDensityStress(double dt) override;
     void updateStress(double dt) override;
     void drift(double dt) override;
     void kickStressDrift(double dtKick, double dtDrift) override;
@@ -214,10 +217,12 @@ private:
     void rebuildMembers();
     void assignStressMembers(); ///< threadMembers from the constitutive ranges
     void followBalance(); ///< after an evaluation: the thread balance, the members it moved
+    /// The rates of `part` at v, rho, sigma predicted dt ahead (computeRatesAhead, computeRatesPart).
+    void evaluateRates(double dt, RatesPart part);
     template <int D> void packState(std::vector<PackedParticle<D>>& pack, double dt);
     void pairStressTensors(double dt);
     void correctionPass();
-    void momentumSums();
+    void momentumSums(RatesPart part);
     /// The momentum sums' input, their rates written into `out` (f_, or a scratch copy of it).
     MomentumInput momentumInput(const WallContacts& walls, ParticleFields& out) const;
     mutable std::unique_ptr<ArtificialViscosity> inviscid_; ///< energyPowers' pass without the viscosity
@@ -242,11 +247,15 @@ private:
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     long kickRange(double dt, long b, long e);
+    long densityRange(double dt, long b, long e, double& power);
     void countDensityFloor(long held); ///< adds to densityFloorHits_; a line the first time
     /// One particle's kick (v, rho: returns 1 if rho was held at the density floor) and drift
     /// (x, then out of a wall plane: returns 1 if put back).
     int kickOne(long i, double dt) {
         f_.v[i] += dt * f_.dvdt[i];
+        return advanceDensityOne(i, dt);
+    }
+    int advanceDensityOne(long i, double dt) { // rho over dt: 1 if held at the density floor
         double& rho = f_.rho[i];
         rho += dt * f_.drhodt[i];
         const double floor = rhoFloor_[f_.material[i]];
@@ -307,6 +316,11 @@ private:
     double soilMass_ = 0, energyFloor_ = 0, loadWork_ = 0; ///< loadWork_: W of kineticEnergyBound, last measured
     double wallSpeedMax_ = 0; ///< fastest wall particle seen by speedBound
     bool ratesValid_ = false;
+    bool ratesFromRestart_ = false; ///< the rates are those read with the state (no evaluation since)
+    /// advanceDensityStress was the last stress update (kickDriftKick): D is of the step's middle,
+    /// and sum V sigma : D before the update is stressPowerBefore_ (energyPowers averages it with after)
+    bool midStepStress_ = false;
+    double stressPowerBefore_ = 0;
     double ratesTime_ = 0; ///< time of the last rate evaluation (of the loads and tractions in it)
     int kernelCorrection_ = 0; ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_; ///< B^-1 per particle (kernelCorrection_ 2)

@@ -39,6 +39,7 @@ void SphCloud::readSoil(const CloudData& soil) {
             std::copy(requireField(e, n, "strainRate").begin(), e->end(), f_.strainRate.begin());
             std::copy(requireField(w, n, "spin").begin(), w->end(), f_.spin.begin());
             ratesValid_ = true;
+            ratesFromRestart_ = true;
         }
     }
 }

@@ -19,6 +19,18 @@ long SphCloud::kickRange(double dt, long b, long e) {
     return held;
 }
 
+long SphCloud::densityRange(double dt, long b, long e, double& power) {
+    // (on the way: sum V sigma : D before the update, the first half of the step's stress power)
+    long held = 0;
+    double p = 0;
+    for (long i = b; i < e; ++i) {
+        p += (f_.m[i] / f_.rho[i]) * ddot(f_.sigma[i], f_.strainRate[i]);
+        held += advanceDensityOne(i, dt);
+    }
+    power += p;
+    return held;
+}
+
 void SphCloud::countDensityFloor(long held) {
     // The density floor (cloudProperties densityFloor, docs/theory.md §2). A particle that has only
     // walls and images of itself round it, sliding along a wall or leaving it, loses density
@@ -57,6 +69,31 @@ void SphCloud::kick(double dt) {
     countDensityFloor(held);
 }
 
+void SphCloud::kickVelocity(double dt) {
+    Stopwatch sw(times_.integration);
+    checks_.boundsValid = false;
+    forSoilRanges([&](int, long b, long e) {
+        for (long i = b; i < e; ++i) f_.v[i] += dt * f_.dvdt[i];
+    });
+}
+
+void SphCloud::advanceDensityStress(double dt) {
+    // rho and sigma over dt with the rates of the last evaluation (kickDriftKick: the step's middle)
+    {
+        Stopwatch sw(times_.integration);
+        checks_.boundsValid = false;
+        std::vector<long> threadHeld(ranges().size(), 0);
+        std::vector<double> threadPower(ranges().size(), 0.0);
+        forSoilRanges([&](int t, long b, long e) { threadHeld[t] += densityRange(dt, b, e, threadPower[t]); });
+        long held = 0;
+        stressPowerBefore_ = 0;
+        for (std::size_t t = 0; t < threadHeld.size(); ++t) held += threadHeld[t], stressPowerBefore_ += threadPower[t];
+        countDensityFloor(held);
+    }
+    updateStress(dt);
+    midStepStress_ = true;
+}
+
 void SphCloud::updateStress(double dt) {
     Stopwatch sw(times_.constitutive);
     updateStressNoTimer(dt);
@@ -72,6 +109,7 @@ void SphCloud::keepMidpointStress() {
 void SphCloud::updateStressSplit(double dt, bool midpoint) {
     // Eq. 3-58 / 3-59d: the models see the strain rate only (spin zero), the rotation follows
     Stopwatch sw(times_.constitutive);
+    midStepStress_ = false;
     sigmaRotated_.resize(f_.nSoil);
     spinKept_.resize(f_.nSoil);
     forSoilRanges([&](int, long b, long e) { // each thread on its own range, as the update below
@@ -147,6 +185,7 @@ void SphCloud::kickStressDrift(double dtKick, double dtDrift) {
     // and the model state, from the rates) on its constitutive range: different fields, so the
     // two ranges need not agree
     const double t0 = wallClock();
+    midStepStress_ = false;
     moveWalls(dtDrift);
     const bool guard = !walls_.guard().planes().empty();
     std::vector<long> threadHits(ranges().size(), 0);

@@ -26,6 +26,11 @@ Description
     viscosity stay uncorrected. The same pass gives the mean weight c_i that
     a remedy that removes the mean weight subtracts from w_ij.
 
+    A two-pass integrator (kickDriftKick) asks for a part: the velocity
+    gradient (drho/dt, L) at the step's middle, or the force (dv/dt) at its
+    end; each pass leaves the other rates as they were, and the gradient pass
+    is compiled without the viscosity and the stress terms.
+
     One pair formula serves every partner (particles/PairLoop.H: soil, then
     walls, then images, in candidate order): a soil or image partner brings
     its packed record (PackedState.H), a wall particle the partner its
@@ -62,8 +67,18 @@ struct MomentumInput {
     const SymmTensor* R = nullptr; ///< pair-stress tensor per particle (walls: unused)
     const double* meanWeight = nullptr; ///< mean w per particle to subtract (or null)
     const SymmTensor* Binv = nullptr; ///< B^-1 per particle (kernelCorrection 2; walls: unused)
+    int part = 0; ///< the rates to sum: 0 all, 1 drho/dt and L only, 2 dv/dt only (ratesAll...)
     PairLoopTiming timing;
 };
+
+/// The pair formula of no viscosity (compiled out of the sums).
+struct NoViscosityFormula {
+    static constexpr bool active = false;
+    double operator()(double, double, double, double, double) const { return 0.0; }
+};
+
+/// MomentumInput::part
+constexpr int ratesAll = 0, ratesVelocityGradient = 1, ratesForce = 2;
 
 /// L <- L B^-1 in the first D rows and columns (B^-1 from inverseCorrection, CorrectionMatrix.H:
 /// the identity where B is nearly singular, so L is then left as it is).
@@ -77,9 +92,11 @@ template <int D> inline void multiplyByInverse(double (&L)[3][3], const SymmTens
 }
 
 /// AS: the pair-stress term; K: the kernel gradient correction (0, 1, 2); Visc: the viscosity's
-/// pair formula (Visc::active false: none).
-template <int D, class Visc, bool AS, int K>
+/// pair formula (Visc::active false: none); P: the part (ratesAll, ratesVelocityGradient, ratesForce).
+template <int D, class Visc, bool AS, int K, int P = ratesAll>
 void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, const MomentumInput& in) {
+    constexpr bool force = P != ratesVelocityGradient, gradient = P != ratesForce;
+    static_assert(force || (!Visc::active && !AS), "the gradient pass has no viscosity or pair-stress term");
     ParticleFields& f = *in.f;
     const KernelTable& kernelF = *in.kernel;
     const double h = in.h;
@@ -110,7 +127,7 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 // S = P_i + P_j plus the stabilising terms; with K == 2 the stress term is apart
                 // (P_i B_i^-1 + P_j B_j^-1) and S starts at zero
                 double Sxx = 0, Sxy = 0, Syy = 0, Sxz = 0, Syz = 0, Szz = 0;
-                if constexpr (K != 2) {
+                if constexpr (K != 2 && force) {
                     Sxx = Pi0.xx + Pj.xx;
                     Sxy = Pi0.xy + Pj.xy;
                     Syy = Pi0.yy + Pj.yy;
@@ -138,7 +155,7 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 const double vx = a.vx - vjx, vy = a.vy - vjy;
                 double vz = 0.0;
                 if constexpr (D == 3) vz = a.vz - vjz;
-                drho += mj * (vx * gx + vy * gy + (D == 3 ? vz * gz : 0.0));
+                if constexpr (gradient) drho += mj * (vx * gx + vy * gy + (D == 3 ? vz * gz : 0.0));
                 if constexpr (Visc::active) {
                     double vr = (a.vx - ujx) * rx + (a.vy - ujy) * ry;
                     if constexpr (D == 3) vr += (a.vz - ujz) * rz;
@@ -147,21 +164,22 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                     Syy -= pi;
                     Szz -= pi;
                 }
-                if constexpr (D == 3) {
+                if constexpr (D == 3 && force) {
                     ax += mj * (Sxx * gx + Sxy * gy + Sxz * gz);
                     ay += mj * (Sxy * gx + Syy * gy + Syz * gz);
                     az += mj * (Sxz * gx + Syz * gy + Szz * gz);
-                } else {
+                } else if constexpr (force) {
                     ax += mj * (Sxx * gx + Sxy * gy);
                     ay += mj * (Sxy * gx + Syy * gy);
                 }
-                if constexpr (K == 2) { // P_i B_i^-1 g + P_j B_j^-1 g
+                if constexpr (K == 2 && force) { // P_i B_i^-1 g + P_j B_j^-1 g
                     const Vec3 g{gx, gy, gz};
                     const Vec3 fi = dot(Pi0, dot(Bi, g)), fj = dot(Pj, dot(Bj, g));
                     ax += mj * (fi.x + fj.x);
                     ay += mj * (fi.y + fj.y);
                     if constexpr (D == 3) az += mj * (fi.z + fj.z);
                 }
+                if constexpr (!gradient) return;
                 if constexpr (K == 1) {
                     Bxx -= vol * rx * gx;
                     Bxy -= vol * rx * gy;
@@ -218,7 +236,7 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                         pair(pk[nb.j[q]], nb.r2[q], s.v.x, s.v.y, s.v.z, s.vViscous.x, s.vViscous.y, s.vViscous.z,
                              s.rho, s.c, s.vol, s.P, s.R, s.Binv, meanJ);
                     }
-                    if (buf.acts[k] & WallBuffers::push) {
+                    if (force && (buf.acts[k] & WallBuffers::push)) {
                         ax += buf.pushes[k].x;
                         ay += buf.pushes[k].y;
                         az += buf.pushes[k].z;
@@ -226,6 +244,8 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 }
             }
             for (int q = nb.wallEnd; q < nb.n; ++q) particle(q);
+            if constexpr (force) f.dvdt[i] = {ax + in.gravity.x, ay + in.gravity.y, D == 3 ? az + in.gravity.z : 0.0};
+            if constexpr (!gradient) return;
             if constexpr (K > 0) { // L B^-1: B from this loop (K == 1) or from the pass before it
                 double L[3][3] = {{Lxx, Lxy, Lxz}, {Lyx, Lyy, Lyz}, {Lzx, Lzy, Lzz}};
                 if constexpr (K == 2)
@@ -242,7 +262,6 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
                 Lzy = L[2][1];
                 Lzz = L[2][2];
             }
-            f.dvdt[i] = {ax + in.gravity.x, ay + in.gravity.y, D == 3 ? az + in.gravity.z : 0.0};
             f.drhodt[i] = drho;
             f.strainRate[i] = {Lxx, 0.5 * (Lxy + Lyx), 0.5 * (Lxz + Lzx), Lyy, 0.5 * (Lyz + Lzy), Lzz};
             f.spin[i] = {0.5 * (Lyz - Lzy), 0.5 * (Lxz - Lzx), 0.5 * (Lxy - Lyx)};
@@ -250,14 +269,25 @@ void momentumSums(const Visc& visc, const std::vector<PackedParticle<D>>& p, con
         in.timing);
 }
 
-/// The sums with the viscosity formula `visc`, in the variant compiled for the case's terms.
+/// The sums with the viscosity formula `visc`, in the variant compiled for the case's terms and
+/// the part asked for (the velocity gradient's pass: the variant without viscosity and stress).
 template <class Visc> void runMomentumSums(const Visc& visc, const MomentumInput& in) {
-    const int as = in.pairStressWeight != nullptr;
-    withConstants<2, 2, 3>({in.dim == 3, as, in.kernelCorrection}, [&](auto is3, auto s, auto k) {
+    if (in.part == ratesVelocityGradient) {
+        withConstants<2, 3>({in.dim == 3, in.kernelCorrection}, [&](auto is3, auto k) {
+            if constexpr (is3())
+                momentumSums<3, NoViscosityFormula, false, k(), ratesVelocityGradient>({}, *in.pack3, in);
+            else
+                momentumSums<2, NoViscosityFormula, false, k(), ratesVelocityGradient>({}, *in.pack2, in);
+        });
+        return;
+    }
+    const int as = in.pairStressWeight != nullptr, force = in.part == ratesForce;
+    withConstants<2, 2, 3, 2>({in.dim == 3, as, in.kernelCorrection, force}, [&](auto is3, auto s, auto k, auto p) {
+        constexpr int part = p() ? ratesForce : ratesAll;
         if constexpr (is3())
-            momentumSums<3, Visc, s() == 1, k()>(visc, *in.pack3, in);
+            momentumSums<3, Visc, s() == 1, k(), part>(visc, *in.pack3, in);
         else
-            momentumSums<2, Visc, s() == 1, k()>(visc, *in.pack2, in);
+            momentumSums<2, Visc, s() == 1, k(), part>(visc, *in.pack2, in);
     });
 }
 

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Restart from the latest time folder reproduces the uninterrupted run bit for bit (binary
-# output, same thread count); SIGTERM writes a complete time folder and stops cleanly; a
+# output, same thread count; leapFrog and kickDriftKick); SIGTERM writes a complete time folder and stops cleanly; a
 # killed run leaves no half-written time folder (only hidden temporaries, never read).
 set -u
 . "$(dirname "$0")/caseTools.bash"
@@ -10,6 +10,16 @@ for c in "$a" "$b"; do prepareColumn "$c" 0.02 0.01; done
 restartPair "$a" "$b" 0.01 0.02
 # displacement = x - x0 is re-derived on restart (last-bit differences), so it is not compared
 sameFields "$a" "$b" 0.02 positions U sigma rho epsilonP dvdt strainRate
+# kickDriftKick too: its first kick after the restart uses the force written with the time folder
+c=$(scratchCase granularColumn2D); d=$(scratchCase granularColumn2D)
+trap 'rm -rf "$a" "$b" "$c" "$d"' EXIT
+for k in "$c" "$d"; do
+    sed -i 's/^integrator\( *\){ type [A-Za-z]*; }/integrator\1{ type kickDriftKick; }/' "$k/constant/cloudProperties"
+    grep -q "type kickDriftKick" "$k/constant/cloudProperties" || { echo "no integrator line to set"; exit 1; }
+    prepareColumn "$k" 0.02 0.01
+done
+restartPair "$c" "$d" 0.01 0.02
+sameFields "$c" "$d" 0.02 positions U sigma rho epsilonP dvdt
 
 # SIGTERM: writes the current time and exits 0
 setEntry "$a/system/controlDict" endTime 10

@@ -74,6 +74,12 @@ int Walls::index(const std::string& name) const {
     return -1;
 }
 
+double Walls::removeAt(const std::string& name) const {
+    for (std::size_t w = 0; w < names_.size(); ++w)
+        if (names_[w] == name) return models_[w]->removeAt();
+    return -1;
+}
+
 std::vector<std::string> Walls::notes() const {
     std::vector<std::string> all;
     for (const auto& w : models_) {

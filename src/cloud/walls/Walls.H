@@ -56,6 +56,8 @@ public:
     double clock() const { return clock_; }
     /// The model of wall `wallId` (its motion: record(), velocityAt ...).
     const BoundaryModel& model(int wallId) const { return *models_[static_cast<std::size_t>(wallId)]; }
+    /// The removal time of wall `name`, removed or not (-1: no such wall).
+    double removeAt(const std::string& name) const;
     /// Move the wall particles over dt; true when one moved. `movedFar` says whether one moved past
     /// half the skin since the last neighbour build.
     bool move(double dt, ParticleFields& f, const NeighbourList& nl);

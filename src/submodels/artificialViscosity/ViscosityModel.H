@@ -11,12 +11,6 @@ Description
 
 namespace sgf {
 
-/// The pair formula of no viscosity (compiled out of the sums).
-struct NoViscosityFormula {
-    static constexpr bool active = false;
-    double operator()(double, double, double, double, double) const { return 0.0; }
-};
-
 template <class Formula> class ViscosityModel : public ArtificialViscosity {
 public:
     /// The formula with this model's coefficients.

@@ -10,6 +10,11 @@ Description
     (the first step kicks by dt/2); the rates a^n are evaluated at v, rho, sigma
     predicted from n-1/2 to n with the previous rates (sigma through the constitutive
     model). One rate evaluation per step.
+    kickDriftKick (velocity Verlet): v at whole steps, kicked by dt/2 with the
+        rates at x^n and at x^{n+1}; rho and sigma advanced over dt with the
+        rates at x^{n+1/2}, v^{n+1/2}. Symplectic for the velocity-stress system
+        of an elastic solid (leapFrog is Adams-Bashforth 2 in it). Two
+        evaluations per step.
     predictorCorrector (Eq. 3-57…3-59, midpoint): rates at n give the state at
     n+1/2; rates at n+1/2 advance n -> n+1. Two evaluations per step. The stress
     is split as the study does: the return mapping sees the strain increment
@@ -23,7 +28,7 @@ Description
     the next step's return mapping.
 
 Usage
-    integrator { type leapFrog; }      // or predictorCorrector
+    integrator { type leapFrog; }      // or kickDriftKick, predictorCorrector
 \*---------------------------------------------------------------------------*/
 #include "core/dictionary/Dictionary.H"
 #include "core/selection/Registry.H"
@@ -32,12 +37,24 @@ Usage
 
 namespace sgf {
 
+/// The rates of one evaluation: all, drho/dt with the velocity gradient (strain rate, spin), or a.
+enum class RatesPart { all, velocityGradient, force };
+
 /// What an integrator needs of a system.
 class IntegrableSystem {
 public:
     virtual ~IntegrableSystem() = default;
     virtual void computeRates() = 0; ///< a, drho/dt, strain rate, spin at the current state
+    /// Only the rates of `part` at the current state (the others as they were, or also new:
+    /// a system may compute them all). Cheaper than computeRates where the system can split.
+    virtual void computeRatesPart(RatesPart part) {
+        (void)part;
+        computeRates();
+    }
     virtual void kick(double dt) = 0; ///< v += a dt; rho += drho/dt dt
+    virtual void kickVelocity(double dt) = 0; ///< v += a dt (rho as it is)
+    /// rho += drho/dt dt and the constitutive update over dt, with the current rates
+    virtual void advanceDensityStress(double dt) = 0;
     virtual void updateStress(double dt) = 0; ///< constitutive update over dt with current rates
     virtual void drift(double dt) = 0; ///< x += v dt (soil and moving walls)
     /// kick(dtKick), updateStress(dtKick), drift(dtDrift) in one go: a system may do the three in
@@ -80,6 +97,9 @@ public:
     /// Scheme memory that a restart must restore (leap-frog: the previous dt).
     virtual double memory() const { return 0; }
     virtual void setMemory(double) {}
+    /// The system's state was changed between steps (a wall removed, a remedy's pass): rates
+    /// kept from the last step no longer hold.
+    virtual void stateChanged() {}
 };
 
 } // namespace sgf

@@ -11,6 +11,8 @@ struct Oscillator : IntegrableSystem {
     double x = 1, v = 0, a = 0, w2 = 4 * M_PI * M_PI, v0 = 0;
     void computeRates() override { a = -w2 * x; }
     void kick(double dt) override { v += a * dt; }
+    void kickVelocity(double dt) override { v += a * dt; }
+    void advanceDensityStress(double) override {}
     void updateStress(double) override {}
     void drift(double dt) override { x += v * dt; }
     void saveState() override { v0 = v; }

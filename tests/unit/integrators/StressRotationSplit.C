@@ -33,6 +33,8 @@ struct SpunPoint : IntegrableSystem {
     Vec3 spin() const { return {0, 0, w}; } // (w_yz, w_xz, w_xy)
     void computeRates() override { w = w0 * (1 + t / tau); }
     void kick(double) override {}
+    void kickVelocity(double) override {}
+    void advanceDensityStress(double dt) override { updateStress(dt); }
     void drift(double dt) override { t += dt; }
     void saveState() override { saved = sigma; }
     void restoreState() override { sigma = saved; }
