@@ -94,7 +94,8 @@ public:
     static std::unique_ptr<Integrator> New(const Dictionary& d);
     virtual ~Integrator() = default;
     virtual void step(IntegrableSystem& s, double dt) = 0;
-    /// Scheme memory that a restart must restore (leap-frog: the previous dt).
+    /// Scheme memory that a restart must restore (leap-frog: the previous dt; kickDriftKick: -1
+    /// when its rates are those of the state). Each scheme reads another's as a first step.
     virtual double memory() const { return 0; }
     virtual void setMemory(double) {}
     /// The system's state was changed between steps (a wall removed, a remedy's pass): rates

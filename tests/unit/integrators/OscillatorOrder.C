@@ -38,3 +38,23 @@ TEST(IntegratorOrder, SecondOrderOnOscillator) {
         EXPECT_LT(e1, 1e-2) << name;
     }
 }
+
+TEST(IntegratorMemory, AnotherSchemesMemoryRestartsAsAFirstStep) {
+    // a restart that changes the integrator: the new one reads the old one's memory (a previous dt,
+    // or kickDriftKick's -1) as a first step, and the answer stays that of a second-order scheme
+    const auto names = Integrator::Registry::names();
+    for (const auto& first : names)
+        for (const auto& second : names) {
+            auto a = Integrator::New(Dictionary::fromString("type " + first + ";"));
+            auto b = Integrator::New(Dictionary::fromString("type " + second + ";"));
+            Oscillator o;
+            const double T = 0.37, dt = T / 400;
+            for (int k = 0; k < 200; ++k) a->step(o, dt);
+            b->setMemory(a->memory());
+            o.computeRates(); // as a restart does: the rates at the state read
+            for (int k = 200; k < 400; ++k) b->step(o, dt);
+            // (leapFrog's v is of the half step before: a whole-step scheme takes it once as v^n, an
+            // error of about w dt / 2 of the amplitude; a dt of 1 s read as a previous step would be far more)
+            EXPECT_LT(std::abs(o.x - std::cos(2 * M_PI * T)), M_PI * dt) << first << " then " << second;
+        }
+}

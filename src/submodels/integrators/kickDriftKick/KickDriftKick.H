@@ -43,9 +43,11 @@ public:
         s.kickVelocity(0.5 * dt); // v^{n+1}
         ratesAtState_ = true;
     }
-    /// 1: the rates held are those of the state (a restart reads them with it)
-    double memory() const override { return ratesAtState_ ? 1.0 : 0.0; }
-    void setMemory(double m) override { ratesAtState_ = m > 0; }
+    /// -1: the rates held are those of the state (a restart reads them with it). Negative, so
+    /// that leapFrog reads it as a first step, not as a previous dt; leapFrog's dt (> 0) is
+    /// read here as rates to evaluate anew
+    double memory() const override { return ratesAtState_ ? -1.0 : 0.0; }
+    void setMemory(double m) override { ratesAtState_ = m < 0; }
     void stateChanged() override { ratesAtState_ = false; }
 
 private:

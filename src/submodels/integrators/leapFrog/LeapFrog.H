@@ -40,7 +40,7 @@ public:
         dtPrev_ = dt;
     }
     double memory() const override { return dtPrev_; }
-    void setMemory(double m) override { dtPrev_ = m; }
+    void setMemory(double m) override { dtPrev_ = m > 0 ? m : 0; } // (kickDriftKick's -1: v at a whole step)
 
 private:
     double dtPrev_ = 0; ///< 0 before the first step: the first kick is dt/2
