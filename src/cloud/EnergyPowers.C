@@ -8,6 +8,7 @@ namespace sgf {
 SphCloud::EnergyPowers SphCloud::energyPowers() const {
     EnergyPowers e;
     const long n = static_cast<long>(f_.nSoil);
+    stressPowerWanted_ = true; // (the steps from now on take the mid-step stress power, kickDriftKick)
     // the powers at the last rate evaluation: its velocities, density and stress (the packed state)
     const SoilTractions::StateOf state = soilState();
     const bool packed = ratesValid_ && (geom_.dim == 3 ? pack3_.size() : pack2_.size()) >= f_.nSoil;

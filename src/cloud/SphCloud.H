@@ -247,7 +247,7 @@ private:
     double signalSpeed(long i, bool corrected) const;
     long advanceRange(double dtKick, double dtDrift, long b, long e, bool guard, StepChecks& c);
     long kickRange(double dt, long b, long e);
-    long densityRange(double dt, long b, long e, double& power);
+    long densityRange(double dt, long b, long e, double* power);
     void countDensityFloor(long held); ///< adds to densityFloorHits_; a line the first time
     /// One particle's kick (v, rho: returns 1 if rho was held at the density floor) and drift
     /// (x, then out of a wall plane: returns 1 if put back).
@@ -321,6 +321,7 @@ private:
     /// and sum V sigma : D before the update is stressPowerBefore_ (energyPowers averages it with after)
     bool midStepStress_ = false;
     double stressPowerBefore_ = 0;
+    mutable bool stressPowerWanted_ = false; ///< set by the first energyPowers: from then on the sum is taken
     double ratesTime_ = 0; ///< time of the last rate evaluation (of the loads and tractions in it)
     int kernelCorrection_ = 0; ///< 0 no, 1 the velocity gradient, 2 also the momentum equation
     std::vector<SymmTensor> Binv_; ///< B^-1 per particle (kernelCorrection_ 2)

@@ -19,15 +19,20 @@ long SphCloud::kickRange(double dt, long b, long e) {
     return held;
 }
 
-long SphCloud::densityRange(double dt, long b, long e, double& power) {
-    // (on the way: sum V sigma : D before the update, the first half of the step's stress power)
+long SphCloud::densityRange(double dt, long b, long e, double* power) {
+    // (with `power`, on the way: sum V sigma : D before the update, the first half of the step's
+    // stress power; only once an energy balance has asked for the powers)
     long held = 0;
+    if (!power) {
+        for (long i = b; i < e; ++i) held += advanceDensityOne(i, dt);
+        return held;
+    }
     double p = 0;
     for (long i = b; i < e; ++i) {
         p += (f_.m[i] / f_.rho[i]) * ddot(f_.sigma[i], f_.strainRate[i]);
         held += advanceDensityOne(i, dt);
     }
-    power += p;
+    *power += p;
     return held;
 }
 
@@ -84,14 +89,16 @@ void SphCloud::advanceDensityStress(double dt) {
         checks_.boundsValid = false;
         std::vector<long> threadHeld(ranges().size(), 0);
         std::vector<double> threadPower(ranges().size(), 0.0);
-        forSoilRanges([&](int t, long b, long e) { threadHeld[t] += densityRange(dt, b, e, threadPower[t]); });
+        forSoilRanges([&](int t, long b, long e) {
+            threadHeld[t] += densityRange(dt, b, e, stressPowerWanted_ ? &threadPower[t] : nullptr);
+        });
         long held = 0;
         stressPowerBefore_ = 0;
         for (std::size_t t = 0; t < threadHeld.size(); ++t) held += threadHeld[t], stressPowerBefore_ += threadPower[t];
         countDensityFloor(held);
     }
     updateStress(dt);
-    midStepStress_ = true;
+    midStepStress_ = stressPowerWanted_; // (until the first energyPowers the sum was not taken)
 }
 
 void SphCloud::updateStress(double dt) {
