@@ -61,6 +61,8 @@ public:
 
     const FoamHeader& header() const { return hdr_; }
     const std::string& name() const { return name_; }
+    const std::string& contents() const { return buf_; } ///< the whole file
+    std::size_t offset() const { return pos_; } ///< bytes read so far
     bool binary() const { return hdr_.binary(); }
 
     [[noreturn]] void fail(const std::string& msg) const;

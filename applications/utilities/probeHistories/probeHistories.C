@@ -44,12 +44,10 @@ int run(int argc, char** argv) {
     opt.log = &std::cout;
     if (args.found("time") && opt.timeRange.empty()) throw InputError("probeHistories: -time needs a range");
 
-    fs::path dictFile = args.found("dict") ? fs::path(args.get("dict")) : caseDir / "system" / "probeHistoriesDict";
-    if (args.found("dict") && dictFile.is_relative() && !fs::exists(dictFile)) dictFile = caseDir / dictFile;
-    if (!fs::exists(dictFile))
-        throw InputError("probeHistories: cannot find " + dictFile.string() +
-                         "\n  e.g. fields (U displacement sigma);\n"
-                         "       probes { crest { type particle; location (0.1 0.2 0); } }");
+    const fs::path dictFile = args.dictFile("probeHistoriesDict",
+                                            "fields (U displacement sigma);\n"
+                                            "       probes { crest { type particle; location "
+                                            "(0.1 0.2 0); } }");
     std::cout << "Reading " << dictFile.string() << "\n";
     const Dictionary dict = Dictionary::fromFile(dictFile);
 

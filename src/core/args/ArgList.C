@@ -60,6 +60,13 @@ std::string ArgList::get(const std::string& opt, const std::string& deflt) const
     return it == values_.end() ? deflt : it->second;
 }
 
+std::filesystem::path ArgList::dictFile(const std::string& name, const std::string& example) const {
+    std::filesystem::path f = found("dict") ? std::filesystem::path(get("dict")) : case_ / "system" / name;
+    if (found("dict") && f.is_relative() && !std::filesystem::exists(f)) f = case_ / f;
+    if (!std::filesystem::exists(f)) throw InputError(app_ + ": cannot find " + f.string() + "\n  e.g. " + example);
+    return f;
+}
+
 double ArgList::getNumber(const std::string& opt) const {
     const std::string s = get(opt);
     char* end = nullptr;

@@ -27,6 +27,9 @@ public:
     /// The number given to -opt; an InputError naming the option when it is none.
     double getNumber(const std::string& opt) const;
     const std::filesystem::path& caseDir() const { return case_; }
+    /// The dictionary an application reads: -dict FILE (as given, else relative to the case) or
+    /// <case>/system/<name>; an InputError naming it, with `example`, when it is not there.
+    std::filesystem::path dictFile(const std::string& name, const std::string& example) const;
     const std::string& application() const { return app_; }
     std::string usage() const;
     /// OpenFOAM-style banner with the case, host, date and thread count.
