@@ -1,4 +1,5 @@
 #include "cloud/CaseState.H"
+#include "parallel/Pstream/Pstream.H"
 #include "cloud/SphCloud.H"
 #include "io/AtomicFiles.H"
 #include "io/FoamFile.H"
@@ -94,6 +95,10 @@ CaseClouds readCaseClouds(const fs::path& caseDir, const std::string& timeName, 
 
 StateWriter::StateWriter(const Time& runTime, const SphCloud& cloud) : cloud_(cloud) {
     if (runTime.outputFormat() != "foam") {
+        if (runTime.timesDir() != runTime.caseDir())
+            throw InputError(runTime.controlDictPath().string() +
+                             ": outputFormat hdf5 or both is not yet supported in a parallel run (docs/parallel.md); "
+                             "use outputFormat foam");
         const fs::path h5 = h5Path(runTime.caseDir());
         h5_ = std::make_unique<Hdf5CloudWriter>(h5, true, runTime.value());
         // the start state goes into the run file too, so ParaView's XDMF view starts at it
@@ -106,8 +111,10 @@ StateWriter::StateWriter(const Time& runTime, const SphCloud& cloud) : cloud_(cl
             h5_->write(runTime.value(), runTime.startTimeName(), clouds);
         }
     }
-    writeCaseFoam(runTime.caseDir());
-    writeFoamSystemStubs(runTime.caseDir());
+    if (Pstream::master()) { // (the case's, once)
+        writeCaseFoam(runTime.caseDir());
+        writeFoamSystemStubs(runTime.caseDir());
+    }
 }
 
 StateWriter::~StateWriter() = default;
@@ -132,10 +139,10 @@ fs::path StateWriter::write(const Time& runTime, const std::string& name) {
         lo_ = box.first;
         hi_ = box.second;
         haveBox_ = true;
-        writeBoundingMesh(runTime.caseDir(), lo_, hi_);
+        writeBoundingMesh(runTime.timesDir(), lo_, hi_);
     }
 
-    TimeFolderTransaction tx(runTime.caseDir(), name);
+    TimeFolderTransaction tx(runTime.timesDir(), name);
     if (runTime.outputFormat() != "hdf5") {
         const WriteFormat fmt{runTime.binary(), runTime.writePrecision()};
         for (const CloudData* c : clouds) writeFoamCloud(tx.dir(), *c, fmt, name);

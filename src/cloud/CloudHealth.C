@@ -6,6 +6,7 @@ Description
     setParticles gave the particles against cloudProperties' rho.
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <cmath>
 #include <cstdio>
@@ -45,14 +46,21 @@ void SphCloud::measureStartScales() {
         kinetic += 0.5 * f_.m[i] * mag2(f_.v[i]);
         soilMass_ += f_.m[i];
     }
+    if (Pstream::parallel()) {
+        lo = Pstream::min(lo);
+        hi = Pstream::max(hi);
+        v2 = Pstream::max(v2);
+        kinetic = Pstream::sum(kinetic);
+        soilMass_ = Pstream::sum(soilMass_);
+    }
     const double fall = (hi > lo ? hi - lo : 0.0) + geom_.spacing;
     speedScale2_ = v2 + 2 * g * fall;
     double mc2 = 0;
     for (std::size_t i = 0; i < f_.nSoil; ++i)
         mc2 += f_.m[i] * soundSpeed_[f_.material[i]] * soundSpeed_[f_.material[i]];
-    energyFloor_ = 1e-12 * mc2; // the kinetic energy of waves of strain 1e-6: round-off of a soil at rest
+    energyFloor_ = 1e-12 * Pstream::sum(mc2); // the kinetic energy of waves of strain 1e-6: round-off at rest
     loadWork_ = loadWork();
-    energyScale_ = kinetic + elasticEnergy() - loadWork_;
+    energyScale_ = kinetic + Pstream::sum(elasticEnergy()) - loadWork_;
 }
 
 double SphCloud::fastestWall() {
@@ -73,7 +81,7 @@ double SphCloud::loadWork() const {
     const long n = static_cast<long>(f_.nSoil);
 #pragma omp parallel for reduction(+ : w) schedule(static)
     for (long i = 0; i < n; ++i) w += f_.m[i] * dot(gravity_, f_.x[i] - f_.x0[i]);
-    return w + surfaceLoads_.work(f_);
+    return Pstream::sum(w + surfaceLoads_.work(f_)); // (every process's soil in a parallel run)
 }
 
 double SphCloud::kineticEnergyBound(bool update) {

@@ -1,4 +1,5 @@
 #include "cloud/SphCloud.H"
+#include "parallel/Pstream/Pstream.H"
 #include "core/primitives/Stopwatch.H"
 #include "sph/CorrectionMatrix.H"
 #include "sph/MomentumSums.H"
@@ -123,33 +124,79 @@ void SphCloud::assignStressMembers() {
     }
 }
 
-void SphCloud::ensureNeighbours() {
+void SphCloud::ensureNeighbours(bool refreshHalo) {
     Stopwatch sw(times_.neighbour);
     // the check that the last kickStressDrift made as it moved the particles, else a pass of its own
     const bool rebuild = checks_.movedKnown ? checks_.moved : nl_.needsRebuild(f_.x, f_.nSoil + f_.nWall);
     checks_.movedKnown = false;
-    if (rebuild) {
-        images_.wrap(f_);
-        images_.rebuild(f_, kernel_->cutoff() + skin_);
-        if (!tractions_.empty()) tractions_.rebuild(f_, skin_);
-        nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim, ranges());
-        balance_.afterBuild(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall),
-                            times_.interactionThreads, times_.interactionWork, times_.constitutiveThreads);
-        assignStressMembers();
+    if (parallel()) {
+        // the lists are rebuilt at a step's start (rebuildAhead): with the state of the
+        // integrator's stages not migrated, a rebuild inside a step would be wrong
+        if (nl_.nBuilds() == 0) {
+            rebuildParallel();
+        } else if (Pstream::any(rebuild))
+            throw RunError("a soil particle moved past half the neighbour skin within one step (parallel run): "
+                           "raise neighbourSkin in constant/cloudProperties, or lower maxCo");
+        if (refreshHalo) halo_.refresh(f_);
+        return;
     }
+    if (rebuild) rebuildNeighbours();
     images_.refresh(f_);
+}
+
+void SphCloud::rebuildNeighbours() {
+    images_.wrap(f_);
+    images_.rebuild(f_, kernel_->cutoff() + skin_);
+    if (!tractions_.empty()) tractions_.rebuild(f_, skin_);
+    nl_.build(f_.x, f_.nSoil, kernel_->cutoff(), skin_, geom_.dim, ranges());
+    balance_.afterBuild(nl_, static_cast<long>(f_.nSoil), static_cast<long>(f_.nSoil + f_.nWall),
+                        times_.interactionThreads, times_.interactionWork, times_.constitutiveThreads);
+    assignStressMembers();
+}
+
+void SphCloud::setParallel(const Partition& partition) {
+    if (!images_.empty())
+        throw InputError("constant/cloudProperties: boundaries: symmetryPlane and periodic boundaries are not yet "
+                         "supported in a parallel run (docs/parallel.md); run this case without -parallel");
+    if (!surfaceLoads_.empty())
+        throw InputError("constant/cloudProperties: surface loads are not yet supported in a parallel run "
+                         "(docs/parallel.md); run this case without -parallel");
+    partition_ = std::make_unique<Partition>(partition);
+    nl_ = NeighbourList(); // the first evaluation rebuilds, with the halo
+}
+
+void SphCloud::rebuildParallel() {
+    migrated_ += halo_.migrate(f_, *partition_);
+    rebuildMembers(); // (and an even split of the threads until the build below balances it)
+    wallsPacked_ = false; // the walls' places in the arrays follow the soil's count
+    checks_ = StepChecks{};
+    halo_.build(f_, kernel_->cutoff() + skin_);
+    rebuildNeighbours();
+}
+
+bool SphCloud::rebuildAhead(double dt) const {
+    if (nl_.nBuilds() == 0) return Pstream::any(true);
+    const auto& xb = nl_.positionsAtBuild();
+    const double lim = std::sqrt(nl_.rebuildDistance2());
+    bool ahead = xb.size() < f_.nSoil;
+    const long n = static_cast<long>(f_.nSoil);
+#pragma omp parallel for reduction(|| : ahead) schedule(static)
+    for (long i = 0; i < n; ++i) // (the drift moves by at most dt |v + dt a| in a step)
+        ahead = ahead || mag(f_.x[i] - xb[i]) + dt * (mag(f_.v[i]) + dt * mag(f_.dvdt[i])) > lim;
+    return Pstream::any(ahead);
 }
 
 void SphCloud::evaluateRates(double dt, RatesPart part) {
     ratesValid_ = true;
     ratesFromRestart_ = false;
     checks_.boundsValid = false; // new rates
-    ensureNeighbours();
+    ensureNeighbours(false);
     // sigma to the evaluation time through the constitutive model, as the step's own update
     // does: a linear extrapolation with the last effective rate is cheaper but leaves the
     // yield surface (a particle just returned to the apex is predicted in tension) and
     // makes a 3-D collapse blow up
     if (dt > 0) predictStress(dt);
+    if (parallel()) halo_.refresh(f_); // the other processes' soil as it is at the evaluation
     {
         Stopwatch sw(times_.interactions);
         if (geom_.dim == 3)
@@ -178,17 +225,7 @@ template <int D> void SphCloud::packState(std::vector<PackedParticle<D>>& pack, 
     const long nSoil = static_cast<long>(f_.nSoil), nReal = static_cast<long>(f_.nSoil + f_.nWall);
     pack.resize(f_.size());
     forSoilRanges([&](int t, long b, long e) {
-        for (long i = b; i < e; ++i) {
-            PackedParticle<D>& p = pack[i];
-            const double rho = f_.rho[i] + dt * f_.drhodt[i];
-            p.setPos(f_.x[i]);
-            p.setVel(f_.v[i] + dt * f_.dvdt[i]);
-            p.m = f_.m[i];
-            p.rho = rho;
-            p.vol = f_.m[i] / rho;
-            p.c = soundSpeed_[f_.material[i]];
-            p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
-        }
+        for (long i = b; i < e; ++i) packOne(pack[i], i, dt);
         // walls, in even shares (their boundary models supply the rest); walls at rest keep theirs
         const long nWall = wallsPacked_ ? 0 : nReal - nSoil, T = static_cast<long>(ranges().size()) - 1;
         for (long i = nSoil + nWall * t / T; i < nSoil + nWall * (t + 1) / T; ++i) {
@@ -200,7 +237,8 @@ template <int D> void SphCloud::packState(std::vector<PackedParticle<D>>& pack, 
         }
     });
     wallsPacked_ = true; // until a wall moves (moveWalls, evolve) or is removed
-    for (std::size_t i = nReal; i < f_.size(); ++i) { // in order: images of images follow their sources
+    for (std::size_t i = nReal; i < f_.imagesBegin(); ++i) packOne(pack[i], i, dt); // the halo: as soil
+    for (std::size_t i = f_.imagesBegin(); i < f_.size(); ++i) { // in order: images of images follow their sources
         const PackedParticle<D>& s = pack[f_.imageSource[i]];
         const ImageTransform& T = images_.transformOf(f_, i);
         PackedParticle<D>& p = pack[i];
@@ -222,8 +260,11 @@ void SphCloud::pairStressTensors(double dt) {
             k += tensile_->particleStress(f_.sigma[i], f_.rho[i] + dt * f_.drhodt[i], R_[i]);
         count[t] += k;
     });
+    for (std::size_t i = f_.haloBegin(); i < f_.imagesBegin(); ++i) // the halo's from its own state
+        tensile_->particleStress(f_.sigma[i], f_.rho[i] + dt * f_.drhodt[i], R_[i]);
     nTensile_ = 0;
     for (long k : count) nTensile_ += k;
+    if (parallel()) nTensile_ = Pstream::sum(nTensile_); // (the mean weight's pass runs on all or none)
     images_.copyToImages(f_, R_, [](const ImageTransform& T, const SymmTensor& s) { return T.mapTensor(s); });
 }
 
@@ -240,6 +281,10 @@ void SphCloud::correctionPass() {
         correctionMatrices<3>(f_, pack3_, nl_, ranges(), kernel_->table(), walls, Binv_, w, m, inverse);
     else
         correctionMatrices<2>(f_, pack2_, nl_, ranges(), kernel_->table(), walls, Binv_, w, m, inverse);
+    if (parallel()) { // the halo's, from the processes that have their neighbours
+        if (inverse) halo_.refreshField(f_, Binv_);
+        if (mean) halo_.refreshField(f_, meanWeight_);
+    }
     if (inverse)
         images_.copyToImages(f_, Binv_, [](const ImageTransform& T, const SymmTensor& s) { return T.mapTensor(s); });
     if (mean) images_.copyToImages(f_, meanWeight_, [](const ImageTransform&, double c) { return c; });
@@ -291,6 +336,7 @@ std::vector<std::string> SphCloud::evolve(double t, double dt) {
         for (const std::string& w : removed) before = before && walls_.removeAt(w) + 1e-12 < t;
         if (!before) integrator_->stateChanged();
     }
+    if (parallel() && rebuildAhead(dt)) rebuildParallel(); // migration at a step's start only
     walls_.startStep(t, dt);
     if (walls_.setTime(t + 0.5 * dt, f_)) wallsPacked_ = false; // prescribed motion at the step's middle
     if (tensile_->passesBeforeStep()) {

@@ -39,6 +39,7 @@ Usage (constant/cloudProperties)
 #include "cloud/StressSnapshot.H"
 #include "cloud/SurfaceLoads.H"
 #include "cloud/balance/ThreadBalance.H"
+#include "cloud/halo/Halo.H"
 #include "cloud/images/Images.H"
 #include "cloud/tractions/SoilTractions.H"
 #include "cloud/walls/Walls.H"
@@ -74,6 +75,15 @@ class SphCloud : public IntegrableSystem {
 public:
     SphCloud(const std::string& name, const Dictionary& props, const CloudGeometry& geom, const CloudData& soil,
              const CloudData* walls);
+
+    // ---- a parallel run (docs/parallel.md) ----
+    /// Make this cloud one process's part of a parallel run: `partition` gives each process the soil
+    /// in its part of the cuts; every process holds every wall particle. Collective. An InputError
+    /// for what a parallel run does not do yet (symmetry and periodic images).
+    void setParallel(const Partition& partition);
+    bool parallel() const { return partition_ != nullptr; }
+    const Halo& halo() const { return halo_; }
+    long nMigrated() const { return migrated_; } ///< soil particles this process sent to others
 
     // ---- time stepping ----
     /// One step from time t over dt: the walls whose time has come are removed (their names are
@@ -220,6 +230,17 @@ private:
     /// The rates of `part` at v, rho, sigma predicted dt ahead (computeRatesAhead, computeRatesPart).
     void evaluateRates(double dt, RatesPart part);
     template <int D> void packState(std::vector<PackedParticle<D>>& pack, double dt);
+    /// A soil (or halo) particle's record, v and rho predicted dt ahead with its rates.
+    template <int D> void packOne(PackedParticle<D>& p, std::size_t i, double dt) const {
+        const double rho = f_.rho[i] + dt * f_.drhodt[i];
+        p.setPos(f_.x[i]);
+        p.setVel(f_.v[i] + dt * f_.dvdt[i]);
+        p.m = f_.m[i];
+        p.rho = rho;
+        p.vol = f_.m[i] / rho;
+        p.c = soundSpeed_[f_.material[i]];
+        p.setP((1.0 / (rho * rho)) * f_.sigma[i]);
+    }
     void pairStressTensors(double dt);
     void correctionPass();
     void momentumSums(RatesPart part);
@@ -227,7 +248,15 @@ private:
     MomentumInput momentumInput(const WallContacts& walls, ParticleFields& out) const;
     mutable std::unique_ptr<ArtificialViscosity> inviscid_; ///< energyPowers' pass without the viscosity
     mutable ParticleFields energyScratch_; ///< its copy of the fields, which that pass overwrites
-    void ensureNeighbours(); ///< rebuild the lists when a particle moved too far; refresh the images
+    /// Rebuild the lists when a particle moved too far; refresh the images (and the halo, unless
+    /// the caller refreshes it after changing the soil's state: evaluateRates).
+    void ensureNeighbours(bool refreshHalo = true);
+    void rebuildNeighbours(); ///< the lists, images, tractions and thread balance anew
+    /// A parallel run's rebuild: migration and halo first; collective, at a step's start only.
+    void rebuildParallel();
+    /// True on every process when some soil particle could move past half the skin within the next
+    /// step of dt (its speed and acceleration now): the step starts with a rebuild.
+    bool rebuildAhead(double dt) const;
     WallContacts wallContacts() const { return walls_.contacts(f_, 0.5 * geom_.spacing); }
     void predictStress(double dt);
     void unpredictStress();
@@ -310,6 +339,9 @@ private:
     StressSnapshot predicted0_; ///< before the leap-frog stress prediction (restored after the rates)
     StressSnapshot saved0_; ///< saveState() of two-stage integrators
     Vec3 gravity_;
+    std::unique_ptr<Partition> partition_; ///< a parallel run's cuts (null: serial)
+    Halo halo_;
+    long migrated_ = 0;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;
     double speedScale2_ = -1; ///< U0^2 + 2 |g| H of speedBound (set at the first call)
     double energyScale_ = -1; ///< K0 + E0 - W0 of kineticEnergyBound (set at the first call)

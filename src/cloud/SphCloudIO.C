@@ -1,4 +1,5 @@
 #include "cloud/SphCloud.H"
+#include "parallel/Pstream/Pstream.H"
 
 namespace sgf {
 
@@ -115,6 +116,12 @@ CloudData SphCloud::wallsData() const {
                       {"mass", std::vector<double>(f_.m.begin() + b, f_.m.begin() + b + n)}};
     c.vectorFields = {{"U", std::vector<Vec3>(f_.v.begin() + b, f_.v.begin() + b + n)},
                       {"wallNormal", walls_.normals()}};
+    if (partition_) { // a parallel run: every process holds every wall particle, writes those of its cuts
+        std::vector<std::size_t> mine;
+        for (std::size_t k = 0; k < n; ++k)
+            if (partition_->owner(c.positions[k]) == Pstream::rank()) mine.push_back(k);
+        c = subset(c, mine);
+    }
     return c;
 }
 

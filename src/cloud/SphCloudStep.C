@@ -1,4 +1,5 @@
 #include "cloud/SphCloud.H"
+#include "parallel/Pstream/Pstream.H"
 #include "core/primitives/Stopwatch.H"
 #include "sph/CorrectionMatrix.H"
 
@@ -319,6 +320,13 @@ double SphCloud::stableDeltaT(double courant, std::string& limiter, Health* heal
         vMax = std::sqrt(v2Max);
         kinetic = 0.5 * mv2;
         finite = !bad;
+    }
+    if (Pstream::parallel()) { // every process takes the same step and sees the same health
+        cMax = Pstream::max(cMax);
+        aMax = Pstream::max(aMax);
+        vMax = Pstream::max(vMax);
+        kinetic = Pstream::sum(kinetic);
+        finite = !Pstream::any(!finite);
     }
     if (health) *health = Health{vMax, kinetic, finite};
     const double dtC = cMax > 0 ? courant * h_ / cMax : 1e30;

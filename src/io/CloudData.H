@@ -37,6 +37,25 @@ private:
     }
 };
 
+/// The particles `pick` of c (in that order), every field.
+inline CloudData subset(const CloudData& c, const std::vector<std::size_t>& pick) {
+    CloudData s;
+    s.name = c.name;
+    auto take = [&](const auto& from, auto& to) {
+        to.clear();
+        for (const auto& [name, v] : from) {
+            to.push_back({name, {}});
+            for (std::size_t k : pick) to.back().second.push_back(v[k]);
+        }
+    };
+    for (std::size_t k : pick) s.positions.push_back(c.positions[k]);
+    take(c.labelFields, s.labelFields);
+    take(c.scalarFields, s.scalarFields);
+    take(c.vectorFields, s.vectorFields);
+    take(c.symmTensorFields, s.symmTensorFields);
+    return s;
+}
+
 /// The field `p` of `what` with n values, or an InputError saying it is missing or of the wrong length.
 template <class T> const std::vector<T>& requireField(const std::vector<T>* p, std::size_t n, const std::string& what) {
     if (!p) throw InputError("cloud field '" + what + "' is missing");

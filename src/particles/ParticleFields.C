@@ -71,6 +71,7 @@ void ParticleFields::compact(const std::vector<char>& keep) {
     }
     nWall = k - newSoil;
     nSoil = newSoil;
+    nHalo = 0;
     for (auto& f : scalarState) f.second.resize(nSoil);
     for (auto& f : tensorState) f.second.resize(nSoil);
     resize(k);

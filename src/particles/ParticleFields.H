@@ -4,8 +4,12 @@ Description
     Structure-of-arrays particle storage. Index ranges:
         [0, nSoil)                 soil (material) particles: integrated in time
         [nSoil, nSoil + nWall)     wall particles (ghost or repulsive), tagged by wallId
-        [nSoil + nWall, size())    images (symmetry-plane mirrors), rebuilt with the
+        [nSoil + nWall, imagesBegin())
+                                   halo: copies of other processes' soil within reach
+                                   (a parallel run, cloud/halo/Halo.H; none otherwise)
+        [imagesBegin(), size())    images (symmetry-plane mirrors), rebuilt with the
                                    neighbour list and refreshed from their source each step
+    The sums see halo particles and images as they see soil partners.
     Models add per-particle state with addScalar()/addSymmTensor(); such state is
     written with every time folder and restored on restart.
 \*---------------------------------------------------------------------------*/
@@ -39,6 +43,9 @@ struct ParticleFields {
     std::vector<int> imagePlane; ///< for images: symmetry plane index
 
     std::size_t nSoil = 0, nWall = 0;
+    std::size_t nHalo = 0; ///< after the walls (parallel runs)
+    std::size_t haloBegin() const { return nSoil + nWall; }
+    std::size_t imagesBegin() const { return nSoil + nWall + nHalo; }
 
     // ---- model-added named state (soil particles only, size nSoil) ----
     std::map<std::string, std::vector<double>> scalarState;
@@ -54,7 +61,7 @@ struct ParticleFields {
     void resize(std::size_t n);
     /// Append one particle with everything else zero; returns its index.
     std::size_t append(const Vec3& pos, double mass, double density, int mat, long id);
-    /// Remove particles where keep[i] is false (soil or wall ranges); images are dropped.
+    /// Remove particles where keep[i] is false (soil or wall ranges); halo and images are dropped.
     void compact(const std::vector<char>& keep);
 };
 

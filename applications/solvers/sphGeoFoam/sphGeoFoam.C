@@ -8,8 +8,12 @@ Description
     time folder (made by setParticles), advances the cloud and writes time
     folders that ParaView (case.foam) and foamToVTK read.
 
+    A parallel run (docs/parallel.md): decomposeParticles, then
+        mpirun -np N sphGeoFoam -parallel
+    each process runs its processorN folder's soil and writes its time folders.
+
 Usage
-    sphGeoFoam [-case DIR] [-noFunctionObjects]
+    sphGeoFoam [-case DIR] [-noFunctionObjects] [-parallel]
     sphGeoFoam -list kernel|materials|softening|boundaries|integrator|artificialViscosity|
                      tensileInstability|functions     (the models of a family, a line each)
 \*---------------------------------------------------------------------------*/
@@ -22,6 +26,8 @@ Usage
 #include "core/time/Time.H"
 #include "functionObjects/FunctionObject.H"
 #include "io/AtomicFiles.H"
+#include "parallel/DecomposedCase.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <cstdio>
 #include <filesystem>
@@ -53,19 +59,35 @@ bool listFamily(const std::string& family) {
 int run(int argc, char** argv) {
     ArgList args("sphGeoFoam", "SPH solver for soils: granular flow, clays, seismic slopes.",
                  {{"noFunctionObjects", "", "do not execute functionObjects"},
-                  {"list", "family", "list the models of a family and exit"}});
+                  {"list", "family", "list the models of a family and exit"},
+                  {"parallel", "", "run a decomposed case on the processes of mpirun (decomposeParticles)"}});
     if (!args.parse(argc, argv)) return 0;
     if (args.found("list")) return listFamily(args.get("list")) ? 0 : 1;
+    Pstream::init(argc, argv, args.found("parallel"));
+    if (!Pstream::master() && !std::freopen("/dev/null", "w", stdout)) // only the master talks (errors: all)
+        throw RunError("cannot quiet the output of process " + std::to_string(Pstream::rank()));
     args.printBanner();
 
-    Time runTime(args.caseDir());
     const fs::path caseDir = args.caseDir();
-    for (const fs::path& dir : {caseDir, caseDir / "constant", caseDir / "system"})
+    DecomposedCase decomposed;
+    if (Pstream::parallel()) {
+        decomposed = readDecomposedCase(caseDir);
+        std::cout << "Parallel  : " << Pstream::nProcs() << " processes (" << Pstream::library() << "), "
+                  << decomposed.folders.method << " decomposition " << decomposed.folders.id << "\n\n";
+    }
+    const fs::path timesDir = Pstream::parallel() ? decomposed.processorDir : caseDir;
+    Time runTime(caseDir, timesDir);
+    if (Pstream::parallel() && Pstream::min(runTime.value()) != Pstream::max(runTime.value()))
+        throw InputError(timesDir.string() + ": starts from " + runTime.startTimeName() +
+                         ", another processor folder from another time (a run stopped between the processors' "
+                         "writes?): remove the newer time folders, or set startFrom startTime");
+    for (const fs::path& dir : {caseDir, caseDir / "constant", caseDir / "system", timesDir})
         for (const auto& name : removeStaleTemporaries(dir))
             std::cout << "Removed " << (dir / name).string() << ": left by a run that was killed\n";
     std::cout << "Create time: starting from " << runTime.startTimeName() << ", endTime " << runTime.endTime() << "\n";
     const Dictionary props = Dictionary::fromFile(caseDir / "constant" / "cloudProperties");
-    CaseClouds clouds = readCaseClouds(caseDir, runTime.startTimeName());
+    CaseClouds clouds = Pstream::parallel() ? readDecomposedClouds(caseDir, decomposed, runTime.startTimeName())
+                                            : readCaseClouds(caseDir, runTime.startTimeName());
     // errors about the particle data itself (not a dictionary line) name the folder they came from
     auto makeCloud = [&]() {
         try {
@@ -76,13 +98,14 @@ int run(int argc, char** argv) {
             const bool aboutParticles =
                 m.rfind("cloud field", 0) == 0 || m.rfind("particle ", 0) == 0 || m.rfind("wall particle", 0) == 0;
             if (!aboutParticles) throw; // dictionary errors already name file and line
-            throw InputError((caseDir / runTime.startTimeName() / "lagrangian").string() + ": " + m +
+            throw InputError((timesDir / runTime.startTimeName() / "lagrangian").string() + ": " + m +
                              " (written by setParticles; rerun it, or check the folder)");
         }
     };
     const std::unique_ptr<SphCloud> cloudPtr = makeCloud();
     SphCloud& cloud = *cloudPtr;
-    const RestartInfo restart = readRestartInfo(caseDir / runTime.startTimeName());
+    if (Pstream::parallel()) cloud.setParallel(decomposed.folders.partition);
+    const RestartInfo restart = readRestartInfo(timesDir / runTime.startTimeName());
     if (restart.found) {
         runTime.setRestart(restart.value, restart.index, restart.deltaT);
         cloud.setIntegratorMemory(restart.integratorMemory);
@@ -90,12 +113,15 @@ int run(int argc, char** argv) {
     if (!restart.found) // the particles as setParticles made them
         for (const auto& line : cloud.densityNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     const auto& f = cloud.fields();
-    std::cout << "Cloud soil: " << f.nSoil << " particles, " << f.nWall << " wall particles, " << cloud.dim()
-              << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h() << " m\n"
+    std::cout << "Cloud soil: " << Pstream::sum(static_cast<long>(f.nSoil)) << " particles, " << f.nWall
+              << " wall particles, " << cloud.dim() << "-D, dx " << cloud.geometry().spacing << " m, h " << cloud.h()
+              << " m\n"
               << "Interaction loop: " << cloud.loopVariant() << "\n";
 
     FunctionObjectContext ctx{caseDir, runTime.startTimeName(), &cloud};
-    const bool fo = !args.found("noFunctionObjects");
+    const bool fo = !args.found("noFunctionObjects") && !Pstream::parallel();
+    if (Pstream::parallel() && !args.found("noFunctionObjects") && runTime.controlDict().findDict("functions"))
+        std::cout << "Function objects: not yet run in a parallel run (docs/parallel.md)\n";
     FunctionObjectList functions(fo ? runTime.controlDict().findDict("functions") : nullptr, ctx);
     for (const auto& line : cloud.surfaceLoadNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     for (const auto& line : cloud.wallNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
@@ -112,7 +138,8 @@ int run(int argc, char** argv) {
     long steps = 0;
     double lastReport = -1e30;
     std::string limiter;
-    if (f.nSoil > 0 && !cloud.ratesValid()) cloud.computeRates(); // for the first time step estimate
+    // for the first time step estimate (every process: a parallel run's first evaluation is collective)
+    if ((f.nSoil > 0 || Pstream::parallel()) && !cloud.ratesValid()) cloud.computeRates();
     RunGuards guards(runTime, cloud);
     double stable = guards.stableDeltaT(limiter);
     if (!runTime.running())
@@ -147,7 +174,7 @@ int run(int argc, char** argv) {
             if (!note.empty()) std::cout << note << std::endl;
             const auto dir = writer.write(runTime, name);
             std::cout << "    Writing " << dir.filename().string() << std::endl;
-            for (const auto& old : runTime.recordWrite(dir.filename().string())) fs::remove_all(caseDir / old);
+            for (const auto& old : runTime.recordWrite(dir.filename().string())) fs::remove_all(timesDir / old);
         }
         const double clock = runTime.elapsedClock();
         if (clock - lastReport >= 5.0 || !runTime.running()) {
@@ -159,6 +186,17 @@ int run(int argc, char** argv) {
     }
 
     printRunSummary(cloud, steps, runTime.elapsedClock());
+    if (Pstream::parallel()) { // what the decomposition costs: the processes' shares, halo, migration, messages
+        const std::vector<double> mine{double(f.nSoil), double(cloud.halo().nReceived()), double(cloud.nMigrated()),
+                                       Pstream::commSeconds()};
+        const std::vector<double> all = Pstream::allGather(mine);
+        std::cout << "Parallel: soil, halo received, migrated, seconds in exchanges and reductions per process:";
+        for (int r = 0; r < Pstream::nProcs(); ++r)
+            std::printf("%s %.0f %.0f %.0f %.2f", r ? " |" : "", all[4 * r], all[4 * r + 1], all[4 * r + 2],
+                        all[4 * r + 3]);
+        std::cout << std::flush;
+        std::printf("\n");
+    }
     std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\nEnd\n", runTime.elapsedCpu(), runTime.elapsedClock());
     return 0;
 }

@@ -18,7 +18,7 @@ void Images::wrap(ParticleFields& f) const {
 }
 
 void Images::rebuild(ParticleFields& f, double reach) const {
-    f.resize(f.nSoil + f.nWall);
+    f.resize(f.imagesBegin());
     for (std::size_t t = 0; t < transforms_.size(); ++t) {
         const ImageTransform& T = transforms_[t];
         const std::size_t nNow = f.size();
@@ -33,7 +33,7 @@ void Images::rebuild(ParticleFields& f, double reach) const {
 }
 
 void Images::refresh(ParticleFields& f) const {
-    for (std::size_t i = f.nSoil + f.nWall; i < f.size(); ++i) { // in order: images of images follow their sources
+    for (std::size_t i = f.imagesBegin(); i < f.size(); ++i) { // in order: images of images follow their sources
         const int s = f.imageSource[i];
         const ImageTransform& T = transforms_[f.imagePlane[i]];
         f.x[i] = T.mapPoint(f.x[s]);

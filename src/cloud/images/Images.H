@@ -4,7 +4,7 @@ Description
     The boundaries without particles of a cloud (symmetry planes, periodic
     pairs: BoundaryModel::imageTransforms) and the image particles they make:
     the soil within reach of a plane copied, mirrored or shifted, stored after
-    the walls (ParticleFields: [nSoil + nWall, size())), rebuilt with the
+    the walls and the halo (ParticleFields: [imagesBegin(), size())), rebuilt with the
     neighbour lists and refreshed from their sources every evaluation. Images
     of images (corners) follow from applying the transforms in order. A
     boundary that wraps (periodic) puts a soil particle that left its box
@@ -42,7 +42,7 @@ public:
     }
     /// value[i] = map(T, value[source]) for every image i of f, in order (images of images follow).
     template <class T, class Map> void copyToImages(const ParticleFields& f, std::vector<T>& value, Map&& map) const {
-        for (std::size_t i = f.nSoil + f.nWall; i < f.size(); ++i)
+        for (std::size_t i = f.imagesBegin(); i < f.size(); ++i)
             value[i] = map(transforms_[f.imagePlane[i]], value[f.imageSource[i]]);
     }
 

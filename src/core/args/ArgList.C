@@ -1,5 +1,6 @@
 #include "core/args/ArgList.H"
 #include "core/error/Error.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <cmath>
 #include <cstdlib>
@@ -91,17 +92,22 @@ void ArgList::printBanner() const {
 }
 
 int guardedMain(int (*body)(int, char**), int argc, char** argv, const std::string& inputErrorNote) {
+    // a parallel run's error stops every process (what the others had written stays)
+    const auto who = [] { return Pstream::parallel() ? "[" + std::to_string(Pstream::rank()) + "] " : std::string(); };
     try {
-        return body(argc, argv);
+        const int rc = body(argc, argv);
+        Pstream::finalize();
+        return rc;
     } catch (const InputError& e) {
-        std::cerr << "\n--> FOAM FATAL IO ERROR:\n"
-                  << e.what() << "\n"
+        std::cerr << "\n"
+                  << who() << "--> FOAM FATAL IO ERROR:\n"
+                  << who() << e.what() << "\n"
                   << (inputErrorNote.empty() ? "" : "\n" + inputErrorNote + "\n") << std::endl;
-        return 1;
     } catch (const std::exception& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n" << std::endl;
-        return 1;
+        std::cerr << "\n" << who() << "--> FOAM FATAL ERROR:\n" << who() << e.what() << "\n" << std::endl;
     }
+    if (Pstream::parallel()) Pstream::abort(1);
+    return 1;
 }
 
 bool timeSelected(const std::string& range, double t) {

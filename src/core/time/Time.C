@@ -32,7 +32,9 @@ void Time::installSignalHandlers() {
 }
 bool Time::signalled() { return gSignal != 0; }
 
-Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
+Time::Time(const fs::path& caseDir) : Time(caseDir, caseDir) {}
+
+Time::Time(const fs::path& caseDir, const fs::path& timesDir) : caseDir_(caseDir), timesDir_(timesDir) {
     if (!fs::exists(controlDictPath()))
         throw InputError("cannot find " + controlDictPath().string() + " (is '" + caseDir.string() +
                          "' a case folder? use -case DIR)");
@@ -40,7 +42,7 @@ Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
     const Dictionary& d = controlDict_;
     const std::string startFrom =
         d.getWordOrDefault("startFrom", {"startTime", "latestTime", "firstTime"}, "startTime");
-    auto times = listTimeFolders(caseDir_);
+    auto times = listTimeFolders(timesDir_);
     if (startFrom == "startTime") {
         startTime_ = d.get<double>("startTime");
         startTimeName_.clear();
@@ -49,11 +51,11 @@ Time::Time(const fs::path& caseDir) : caseDir_(caseDir) {
                 startTimeName_ = t.second;
         if (startTimeName_.empty())
             d.error("startTime",
-                    "no time folder for startTime " + timeName(startTime_) + " in " + caseDir_.string() +
+                    "no time folder for startTime " + timeName(startTime_) + " in " + timesDir_.string() +
                         " (run setParticles first?)");
     } else {
         if (times.empty())
-            d.error("startFrom", "no time folders in " + caseDir_.string() + " (run setParticles first?)");
+            d.error("startFrom", "no time folders in " + timesDir_.string() + " (run setParticles first?)");
         const auto& t = startFrom == "latestTime" ? times.back() : times.front();
         startTime_ = t.first;
         startTimeName_ = t.second;

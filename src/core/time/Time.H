@@ -44,8 +44,12 @@ public:
 
     /// Reads system/controlDict and chooses the start time folder.
     explicit Time(const std::filesystem::path& caseDir);
+    /// A run whose time folders are in `timesDir` (a parallel run's processorN), its system/ in caseDir.
+    Time(const std::filesystem::path& caseDir, const std::filesystem::path& timesDir);
 
     const std::filesystem::path& caseDir() const { return caseDir_; }
+    /// Where the time folders are: the case, or a parallel run's processorN.
+    const std::filesystem::path& timesDir() const { return timesDir_; }
     const Dictionary& controlDict() const { return controlDict_; }
     std::filesystem::path controlDictPath() const { return caseDir_ / "system" / "controlDict"; }
 
@@ -110,7 +114,7 @@ private:
     void checkSteps() const; ///< a fixed deltaT not below minDeltaT, at most 1e7 writes
     /// Time of the k-th write slot (k writeInterval, computed the same way everywhere).
     double slotTime(long k) const;
-    std::filesystem::path caseDir_;
+    std::filesystem::path caseDir_, timesDir_;
     Dictionary controlDict_;
     std::filesystem::file_time_type controlDictStamp_;
     double time_ = 0, startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaTRequested_ = 0;
