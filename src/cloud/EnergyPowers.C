@@ -1,6 +1,7 @@
 // The soil's energies and the powers that change them, for the energy balance (SphCloud.H:
 // EnergyPowers; functionObjects/energyBalance; docs/theory.md §13).
 #include "cloud/SphCloud.H"
+#include "parallel/Pstream/Pstream.H"
 #include "sph/MomentumSums.H"
 
 namespace sgf {
@@ -69,6 +70,11 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
             for (long i = 0; i < n; ++i) F += f_.m[i] * (a[i] - gravity_);
             F -= surfaceLoads_.empty() ? Vec3{} : surfaceLoads_.force(ratesTime_);
             F -= tractions_.empty() ? Vec3{} : tractions_.force(f_, state, ratesTime_);
+            if (parallel()) { // every process's soil
+                std::vector<double> s{F.x, F.y, F.z};
+                Pstream::sum(s);
+                F = {s[0], s[1], s[2]};
+            }
             e.walls += dot(F, u);
             continue;
         }
@@ -79,6 +85,12 @@ SphCloud::EnergyPowers SphCloud::energyPowers() const {
     if (!tractions_.empty()) {
         const SoilTractions::Power q = tractions_.power(f_, state, ratesTime_);
         e.quiet = q.total, e.quietInput = q.input;
+    }
+    if (parallel()) { // the sums of every process's soil (e.walls is: its loads are reduced already)
+        std::vector<double> s{e.kinetic, e.elastic, e.gravity, e.loads, e.quiet, e.quietInput, e.viscous, e.stress};
+        Pstream::sum(s);
+        e.kinetic = s[0], e.elastic = s[1], e.gravity = s[2], e.loads = s[3];
+        e.quiet = s[4], e.quietInput = s[5], e.viscous = s[6], e.stress = s[7];
     }
     return e;
 }

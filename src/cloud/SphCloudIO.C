@@ -57,8 +57,15 @@ int SphCloud::wallIndex(const std::string& wallName) const { return walls_.index
 
 SphCloud::WallLoad SphCloud::wallLoad(int wallId, const Vec3& origin) const {
     const bool corrected = kernelCorrection_ == 2 && Binv_.size() == f_.size(); // the pair force of the loop
-    return walls_.load(wallId, origin, f_, nl_, kernel_->table(), ranges(), corrected ? &Binv_ : nullptr,
-                       0.5 * geom_.spacing);
+    WallLoad l = walls_.load(wallId, origin, f_, nl_, kernel_->table(), ranges(), corrected ? &Binv_ : nullptr,
+                             0.5 * geom_.spacing);
+    if (parallel()) { // the force and torque of every process's soil (the wall particles: every process's own)
+        std::vector<double> ft{l.force.x, l.force.y, l.force.z, l.torque.x, l.torque.y, l.torque.z};
+        Pstream::sum(ft);
+        l.force = {ft[0], ft[1], ft[2]};
+        l.torque = {ft[3], ft[4], ft[5]};
+    }
+    return l;
 }
 
 double SphCloud::elasticEnergy() const {

@@ -1,4 +1,5 @@
 #include "functionObjects/FunctionObject.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <cerrno>
 #include <cstring>
@@ -35,6 +36,7 @@ void FunctionObject::checkOutput() const {
 }
 
 std::ofstream& FunctionObject::open(const std::string& file, const std::vector<std::string>& header) {
+    if (!Pstream::master()) return out_; // a parallel run's values are reduced; process 0 writes them
     const auto dir = ctx_.caseDir / "postProcessing" / name_ / ctx_.startTimeName;
     std::filesystem::create_directories(dir);
     outPath_ = dir / (file + ".dat");

@@ -50,7 +50,8 @@ public:
     static std::vector<std::string> commonKeywords();
 
 protected:
-    /// Open postProcessing/<name>/<startTime>/<file>.dat and write the header lines.
+    /// Open postProcessing/<name>/<startTime>/<file>.dat and write the header lines (in a parallel
+    /// run on process 0 only: execute() reduces over the processes, every process calls it).
     std::ofstream& open(const std::string& file, const std::vector<std::string>& header);
     /// Throw a RunError naming `file` when a write to `o` has failed.
     static void checkStream(const std::ostream& o, const std::filesystem::path& file);

@@ -10,16 +10,22 @@ set -u
 . "$(dirname "$0")/caseTools.bash"
 command -v mpirun > /dev/null || { echo "SKIP: mpirun not found (Debian: openmpi-bin)"; exit 77; }
 [ -f "$SGF_BUILD_DIR/openmpi/libsgfPstream.so" ] || { echo "SKIP: no MPI libsgfPstream built (libopenmpi-dev)"; exit 77; }
+fail() { echo "FAIL: $*"; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
 mpi() {  # mpi N CASE [args]: sphGeoFoam -parallel on N processes in CASE, log CASE/log.parallel
     local n=$1 c=$2; shift 2
     (cd "$c" && LD_LIBRARY_PATH="$SGF_BUILD_DIR/openmpi:$SGF_BUILD_DIR:${LD_LIBRARY_PATH:-}" \
         mpirun --oversubscribe -np "$n" sphGeoFoam -parallel "$@" > log.parallel 2>&1)
 }
-fail() { echo "FAIL: $*"; exit 1; }
+
 base=$(scratchCase granularColumn2D)
 trap 'rm -rf "$base" "$base".*' EXIT
 prepareColumn "$base" 0.2 0.1
+# the function objects of a parallel run reduce over the processes: the floor's load and the
+# energy balance too
+sed -i 's|^    front { type runout;|    floor { type wallLoads; walls (floor); executeInterval 20; }\n    energy { type energyBalance; executeInterval 20; }\n&|' \
+    "$base/system/controlDict"
+grep -q 'type energyBalance' "$base/system/controlDict" || fail "no function objects added"
 copy() { rm -rf "$base.$1" && cp -r "$base" "$base.$1" && echo "$base.$1"; }
 decompose() {  # decompose CASE N METHOD [COEFFS]
     { foamHeader decomposeParDict; echo "numberOfSubdomains $2;"; echo "method $3;"; echo "${4:-}"; } \
@@ -56,6 +62,17 @@ mpi 2 "$p" || { tail -20 "$p/log.parallel"; fail "2-process run"; }
 grep '^Parallel:' "$p/log.parallel"
 echo "2 processes against the serial run (leapFrog):"
 compare "$s" "$p" 0.2 || fail "2 processes differ from the serial run"
+/usr/bin/python3 - "$s/postProcessing" "$p/postProcessing" <<'EOF' || fail "the function objects differ"
+import sys
+for fo in ("info/0/cloudInfo.dat", "front/0/runout.dat", "floor/0/wallLoads.dat", "energy/0/energyBalance.dat"):
+    rows = [[[float(v) for v in l.split()] for l in open(f"{d}/{fo}") if not l.startswith("#")] for d in sys.argv[1:]]
+    a, b = rows
+    scale = max(abs(v) for r in a for v in r[1:]) or 1
+    d = max(abs(x - y) for r, q in zip(a, b) for x, y in zip(r, q)) if len(a) == len(b) and a else float("inf")
+    print(f"  {fo.split('/')[0]}: {len(a)} rows, largest difference {d:.2e} ({d / scale:.1e} of its largest value)")
+    if not d <= 1e-8 * scale:
+        raise SystemExit(1)
+EOF
 q=$(copy p2again)
 decompose "$q" 2 recursiveBisection
 mpi 2 "$q" || fail "second 2-process run"

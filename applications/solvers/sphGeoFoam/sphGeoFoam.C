@@ -119,9 +119,7 @@ int run(int argc, char** argv) {
               << "Interaction loop: " << cloud.loopVariant() << "\n";
 
     FunctionObjectContext ctx{caseDir, runTime.startTimeName(), &cloud};
-    const bool fo = !args.found("noFunctionObjects") && !Pstream::parallel();
-    if (Pstream::parallel() && !args.found("noFunctionObjects") && runTime.controlDict().findDict("functions"))
-        std::cout << "Function objects: not yet run in a parallel run (docs/parallel.md)\n";
+    const bool fo = !args.found("noFunctionObjects");
     FunctionObjectList functions(fo ? runTime.controlDict().findDict("functions") : nullptr, ctx);
     for (const auto& line : cloud.surfaceLoadNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";
     for (const auto& line : cloud.wallNotes()) std::cout << "Cloud " << cloud.name() << ": " << line << "\n";

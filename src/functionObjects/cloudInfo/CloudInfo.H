@@ -16,6 +16,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <algorithm>
 
@@ -39,8 +40,11 @@ public:
             mom += f.m[i] * f.v[i];
             vmax = std::max(vmax, mag(f.v[i]));
         }
-        out_ << time << ' ' << f.nSoil << ' ' << ke << ' ' << ctx_.cloud->elasticEnergy() << ' ' << mom.x << ' '
-             << mom.y << ' ' << mom.z << ' ' << vmax << '\n';
+        std::vector<double> sums{double(f.nSoil), ke, ctx_.cloud->elasticEnergy(), mom.x, mom.y, mom.z};
+        Pstream::sum(sums); // (every process's soil in a parallel run)
+        vmax = Pstream::max(vmax);
+        out_ << time << ' ' << static_cast<long>(sums[0]) << ' ' << sums[1] << ' ' << sums[2] << ' ' << sums[3] << ' '
+             << sums[4] << ' ' << sums[5] << ' ' << vmax << '\n';
         out_.flush();
     }
 };

@@ -44,6 +44,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <cmath>
 #include <iomanip>
@@ -55,6 +56,10 @@ class ParticleProbes : public FunctionObject {
 public:
     ParticleProbes(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
         : FunctionObject(name, d, ctx) {
+        if (Pstream::parallel())
+            d.error("type",
+                    "particleProbes is not yet run in a parallel run (docs/parallel.md): run probeHistories "
+                    "on the reconstructed time folders, or run without -parallel");
         auto keys = commonKeywords();
         keys.insert(keys.end(), {"fields", "probeLocations", "maxDistance", "relativeTo"});
         d.checkKeywords(keys);

@@ -18,6 +18,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
+#include "parallel/Pstream/Pstream.H"
 
 #include <algorithm>
 
@@ -46,6 +47,8 @@ public:
             front = std::max(front, dot(f.x[i] - origin_, axis_));
             height = std::max(height, dot(f.x[i] - origin_, up_));
         }
+        front = Pstream::max(front); // (every process's soil in a parallel run)
+        height = Pstream::max(height);
         const double half = 0.5 * ctx_.cloud->geometry().spacing;
         out_ << time << ' ' << front + half << ' ' << height + half << '\n';
         out_.flush();
