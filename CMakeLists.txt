@@ -26,16 +26,16 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
-# --- inter-process communication, as OpenFOAM's Pstream (src/parallel/Pstream/Pstream.H): the
+# --- inter-process communication, as OpenFOAM's Pstream (src/core/Pstream/Pstream.H): the
 # library linked in is the one-process dummy; where CMake finds MPI the same library is also built
 # over MPI into lib/openmpi, which etc/bashrc puts first on LD_LIBRARY_PATH (so `mpirun
 # sphGeoFoam -parallel` runs it, and the build tree's tests select it the same way) ---
-add_library(sgfPstream SHARED "${CMAKE_SOURCE_DIR}/src/parallel/Pstream/dummy/Pstream.C")
+add_library(sgfPstream SHARED "${CMAKE_SOURCE_DIR}/src/core/Pstream/dummy/Pstream.C")
 target_include_directories(sgfPstream PUBLIC "${CMAKE_SOURCE_DIR}/src")
 install(TARGETS sgfPstream LIBRARY DESTINATION "${SGF_PLATFORM}/lib")
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  add_library(sgfPstreamMPI SHARED "${CMAKE_SOURCE_DIR}/src/parallel/Pstream/mpi/Pstream.C")
+  add_library(sgfPstreamMPI SHARED "${CMAKE_SOURCE_DIR}/src/core/Pstream/mpi/Pstream.C")
   target_include_directories(sgfPstreamMPI PUBLIC "${CMAKE_SOURCE_DIR}/src")
   target_link_libraries(sgfPstreamMPI PUBLIC MPI::MPI_CXX)
   set_target_properties(sgfPstreamMPI PROPERTIES OUTPUT_NAME sgfPstream
@@ -48,7 +48,7 @@ endif()
 
 # --- the library: everything under src/ but Pstream (models register themselves, so it is SHARED) ---
 file(GLOB_RECURSE SGF_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.C")
-list(FILTER SGF_SOURCES EXCLUDE REGEX "/src/parallel/Pstream/")
+list(FILTER SGF_SOURCES EXCLUDE REGEX "/src/core/Pstream/")
 add_library(sphGeoFoamLib SHARED ${SGF_SOURCES})
 # run control in plain IEEE arithmetic (no fused multiply-add): write and end times are the
 # same numbers whichever way they are reached (Time.H)

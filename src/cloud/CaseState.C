@@ -1,5 +1,5 @@
 #include "cloud/CaseState.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 #include "cloud/SphCloud.H"
 #include "io/AtomicFiles.H"
 #include "io/FoamFile.H"

@@ -6,7 +6,7 @@ Description
     setParticles gave the particles against cloudProperties' rho.
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // The soil's energies and the powers that change them, for the energy balance (SphCloud.H:
 // EnergyPowers; functionObjects/energyBalance; docs/theory.md §13).
 #include "cloud/SphCloud.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 #include "sph/MomentumSums.H"
 
 namespace sgf {

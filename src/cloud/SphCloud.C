@@ -1,5 +1,5 @@
 #include "cloud/SphCloud.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 #include "core/primitives/Stopwatch.H"
 #include "sph/CorrectionMatrix.H"
 #include "sph/MomentumSums.H"

@@ -1,5 +1,5 @@
 #include "functionObjects/FunctionObject.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <cerrno>
 #include <cstring>

@@ -2,7 +2,7 @@
 
 #include "core/error/Error.H"
 #include "io/FoamCloudIO.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <algorithm>
 #include <numeric>

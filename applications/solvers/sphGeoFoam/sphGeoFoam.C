@@ -27,7 +27,7 @@ Usage
 #include "functionObjects/FunctionObject.H"
 #include "io/AtomicFiles.H"
 #include "parallel/DecomposedCase.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <cstdio>
 #include <filesystem>

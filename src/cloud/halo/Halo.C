@@ -1,7 +1,7 @@
 #include "cloud/halo/Halo.H"
 
 #include "core/error/Error.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     The particles a process needs from the others in a parallel run
-    (parallel/Pstream/Pstream.H; docs/parallel.md):
+    (core/Pstream/Pstream.H; docs/parallel.md):
 
     migrate   at a neighbour-list rebuild, every soil particle whose owner
               (the decomposition's cuts, parallel/decomposition/Partition.H)

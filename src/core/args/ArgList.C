@@ -1,6 +1,6 @@
 #include "core/args/ArgList.H"
 #include "core/error/Error.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <cmath>
 #include <cstdlib>

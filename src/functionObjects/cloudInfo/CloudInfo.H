@@ -16,7 +16,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "cloud/SphCloud.H"
 #include "functionObjects/FunctionObject.H"
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include <algorithm>
 

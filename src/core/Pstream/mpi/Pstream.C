@@ -1,5 +1,5 @@
 // The MPI Pstream (Pstream.H), over MPI_COMM_WORLD. OpenMP threads call none of this (funneled).
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include "core/error/Error.H"
 

@@ -1,5 +1,5 @@
 // The one-process Pstream (Pstream.H): every rank is rank 0 of 1; -parallel is an error.
-#include "parallel/Pstream/Pstream.H"
+#include "core/Pstream/Pstream.H"
 
 #include "core/error/Error.H"
 
