@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace sgf {
@@ -154,7 +155,9 @@ void SphCloud::rebuildNeighbours() {
     assignStressMembers();
 }
 
-void SphCloud::setParallel(const Partition& partition) {
+void SphCloud::setParallel(const Partition& partition, Refit refit, double maxImbalance) {
+    refit_ = std::move(refit);
+    maxImbalance_ = maxImbalance;
     if (!images_.empty())
         throw InputError("constant/cloudProperties: boundaries: symmetryPlane and periodic boundaries are not yet "
                          "supported in a parallel run (docs/parallel.md); run this case without -parallel");
@@ -165,7 +168,25 @@ void SphCloud::setParallel(const Partition& partition) {
     nl_ = NeighbourList(); // the first evaluation rebuilds, with the halo
 }
 
+void SphCloud::rebalanceIfNeeded() {
+    if (!refit_) return;
+    const double n = static_cast<double>(f_.nSoil), mean = Pstream::sum(n) / Pstream::nProcs();
+    const double most = Pstream::max(n);
+    if (!(most > (1 + maxImbalance_) * mean)) return;
+    std::vector<double> xyz;
+    xyz.reserve(3 * f_.nSoil);
+    for (std::size_t i = 0; i < f_.nSoil; ++i) xyz.insert(xyz.end(), {f_.x[i].x, f_.x[i].y, f_.x[i].z});
+    const std::vector<double> all = Pstream::allGatherv(xyz); // the same points, in the same order, everywhere
+    std::vector<Vec3> points(all.size() / 3);
+    for (std::size_t k = 0; k < points.size(); ++k) points[k] = {all[3 * k], all[3 * k + 1], all[3 * k + 2]};
+    *partition_ = refit_(points);
+    ++rebalances_;
+    std::cout << "Rebalanced: the largest process held " << static_cast<long>(most) << " soil particles, "
+              << static_cast<int>(std::lround(100 * (most / mean - 1))) << " % above the mean; new cuts" << std::endl;
+}
+
 void SphCloud::rebuildParallel() {
+    rebalanceIfNeeded();
     migrated_ += halo_.migrate(f_, *partition_);
     rebuildMembers(); // (and an even split of the threads until the build below balances it)
     wallsPacked_ = false; // the walls' places in the arrays follow the soil's count

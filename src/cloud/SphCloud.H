@@ -55,6 +55,7 @@ Usage (constant/cloudProperties)
 #include "submodels/kernels/Kernel.H"
 #include "submodels/tensileInstability/TensileInstability.H"
 
+#include <functional>
 #include <memory>
 #include <omp.h>
 #include <string>
@@ -80,8 +81,13 @@ public:
     /// Make this cloud one process's part of a parallel run: `partition` gives each process the soil
     /// in its part of the cuts; every process holds every wall particle. Collective. An InputError
     /// for what a parallel run does not do yet (symmetry and periodic images).
-    void setParallel(const Partition& partition);
+    /// `refit` (optional) fits new cuts to every process's soil (the decomposition's method): at a
+    /// rebuild where some process holds more than (1 + maxImbalance) times the mean, the cuts are
+    /// refitted and the particles migrate to them (counts, never timings: a run is reproducible).
+    using Refit = std::function<Partition(const std::vector<Vec3>&)>;
+    void setParallel(const Partition& partition, Refit refit = {}, double maxImbalance = 0.1);
     bool parallel() const { return partition_ != nullptr; }
+    long nRebalances() const { return rebalances_; }
     const Halo& halo() const { return halo_; }
     long nMigrated() const { return migrated_; } ///< soil particles this process sent to others
 
@@ -340,6 +346,10 @@ private:
     StressSnapshot saved0_; ///< saveState() of two-stage integrators
     Vec3 gravity_;
     std::unique_ptr<Partition> partition_; ///< a parallel run's cuts (null: serial)
+    Refit refit_;
+    double maxImbalance_ = 0.1;
+    long rebalances_ = 0;
+    void rebalanceIfNeeded(); ///< new cuts when the shares drifted (collective)
     Halo halo_;
     long migrated_ = 0;
     double h_ = 0, skin_ = 0, forceCourant_ = 0.25;

@@ -3,8 +3,9 @@
 # runs out and particles cross the cuts): 2 processes against the serial run (positions and
 # velocities reconstructed; they differ only in the order of the sums, where a partner on another
 # process comes after the walls: stated tolerance 1e-9 m and 1e-6 m/s); the same 2-process run again
-# bit for bit; 2 processes x 2 threads bit for bit as 2 x 1; kickDriftKick on 3 processes (more than
-# the cores) against its serial run; a decomposed case restarted from its latest time; and the
+# bit for bit; 2 processes x 2 threads bit for bit as 2 x 1; a run whose cuts are refitted as the
+# shares drift (maxImbalance); kickDriftKick on 3 processes (more than the cores) against its serial
+# run; a decomposed case restarted from its latest time; and the
 # errors: a process count that is not the case's, -parallel without processor folders.
 set -u
 . "$(dirname "$0")/caseTools.bash"
@@ -84,6 +85,14 @@ decompose "$t" 2 recursiveBisection
 (export OMP_NUM_THREADS=2; mpi 2 "$t") || fail "2 x 2 run"
 diff -r "$p/processor1/0.2" "$t/processor1/0.2" > /dev/null || fail "2 processes x 2 threads differ from 2 x 1"
 echo "2 processes x 2 threads: bit for bit as 2 x 1"
+
+# rebalancing: simple cuts and maxImbalance 0.01; the run-out's drift past it refits the cuts
+b=$(copy rebalance)
+decompose "$b" 2 simple "simpleCoeffs { n (2 1 1); } maxImbalance 0.01;"
+mpi 2 "$b" || { tail -20 "$b/log.parallel"; fail "rebalancing run"; }
+grep -q '^Rebalanced: ' "$b/log.parallel" || fail "no rebalancing at maxImbalance 0.01"
+echo "$(grep -m1 '^Rebalanced: ' "$b/log.parallel"), against the serial run:"
+compare "$s" "$b" 0.2 || fail "the rebalanced run differs"
 
 # restart of the decomposed case from its latest time (0.1), against the run straight through
 r=$(copy restart)

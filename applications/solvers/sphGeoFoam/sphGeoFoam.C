@@ -27,6 +27,7 @@ Usage
 #include "functionObjects/FunctionObject.H"
 #include "io/AtomicFiles.H"
 #include "parallel/DecomposedCase.H"
+#include "parallel/decomposition/DecompositionMethod.H"
 #include "core/Pstream/Pstream.H"
 
 #include <cstdio>
@@ -104,7 +105,23 @@ int run(int argc, char** argv) {
     };
     const std::unique_ptr<SphCloud> cloudPtr = makeCloud();
     SphCloud& cloud = *cloudPtr;
-    if (Pstream::parallel()) cloud.setParallel(decomposed.folders.partition);
+    if (Pstream::parallel()) { // the cuts of the processor folders; refitted by decomposeParDict's method
+        const fs::path dictFile = caseDir / "system" / "decomposeParDict";
+        if (!fs::exists(dictFile))
+            throw InputError("cannot find " + dictFile.string() +
+                             ": a parallel run refits its cuts with the decomposition's method (the one "
+                             "decomposeParticles used)");
+        const Dictionary decomposeDict = Dictionary::fromFile(dictFile);
+        if (numberOfSubdomains(decomposeDict) != Pstream::nProcs())
+            decomposeDict.error("numberOfSubdomains",
+                                "numberOfSubdomains " + std::to_string(numberOfSubdomains(decomposeDict)) +
+                                    " is not the " + std::to_string(Pstream::nProcs()) +
+                                    " processor folders the case was decomposed into");
+        cloud.setParallel(
+            decomposed.folders.partition,
+            [decomposeDict](const std::vector<Vec3>& x) { return decompose(decomposeDict, x).partition; },
+            maxImbalance(decomposeDict));
+    }
     const RestartInfo restart = readRestartInfo(timesDir / runTime.startTimeName());
     if (restart.found) {
         runTime.setRestart(restart.value, restart.index, restart.deltaT);
@@ -187,6 +204,7 @@ int run(int argc, char** argv) {
     if (Pstream::parallel()) { // what the decomposition costs: the processes' shares, halo, migration, messages
         const std::vector<double> mine{double(f.nSoil), double(cloud.halo().nReceived()), double(cloud.nMigrated()),
                                        Pstream::commSeconds()};
+        std::cout << "Parallel: rebalanced " << cloud.nRebalances() << " times (maxImbalance of decomposeParDict)\n";
         const std::vector<double> all = Pstream::allGather(mine);
         std::cout << "Parallel: soil, halo received, migrated, seconds in exchanges and reductions per process:";
         for (int r = 0; r < Pstream::nProcs(); ++r)

@@ -48,6 +48,8 @@ void sum(std::vector<double>& v);
 void sum(std::vector<long>& v);
 /// Every rank's `v`, in rank order, on every rank.
 std::vector<double> allGather(const std::vector<double>& v);
+/// Every rank's `v` (of any length), concatenated in rank order, on every rank.
+std::vector<double> allGatherv(const std::vector<double>& v);
 
 /// Send send[r] to rank r (empty: nothing) and receive what each rank sends here (recv[r]).
 /// Byte buffers; send.size() == nProcs(). Only ranks with a non-empty buffer either way talk

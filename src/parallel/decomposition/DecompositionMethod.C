@@ -9,11 +9,15 @@ SGF_REGISTER_FAMILY(DecompositionMethod, "decomposition", "system/decomposeParDi
 int numberOfSubdomains(const Dictionary& d) {
     for (const std::string& k : d.keys()) {
         const bool coeffs = k.size() > 6 && k.compare(k.size() - 6, 6, "Coeffs") == 0;
-        if (!coeffs && k != "FoamFile" && k != "numberOfSubdomains" && k != "method" && k != "coeffs")
+        if (!coeffs && k != "FoamFile" && k != "numberOfSubdomains" && k != "method" && k != "coeffs" &&
+            k != "maxImbalance")
             d.error(k,
                     "unknown keyword '" + k +
-                        "' in decomposeParDict. Valid: numberOfSubdomains, method, coeffs, <method>Coeffs");
+                        "' in decomposeParDict. Valid: numberOfSubdomains, method, coeffs, <method>Coeffs, "
+                        "maxImbalance");
     }
+    if (d.found("maxImbalance") && !(d.get<double>("maxImbalance") > 0))
+        d.error("maxImbalance", "maxImbalance must be positive (the largest share's excess over the mean, e.g. 0.1)");
     const int n = d.get<int>("numberOfSubdomains");
     if (n < 1) d.error("numberOfSubdomains", "numberOfSubdomains must be at least 1, not " + std::to_string(n));
     return n;

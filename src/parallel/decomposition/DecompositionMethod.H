@@ -18,6 +18,9 @@ Usage (system/decomposeParDict)
     | numberOfSubdomains | the number of processor folders (ranks)        | -       |
     | method             | simple, hierarchical, recursiveBisection       | -       |
     | <method>Coeffs     | the method's settings (or `coeffs`)            | {}      |
+    | maxImbalance       | a parallel run refits the cuts to the particles | 0.1    |
+    |                    | when a process holds more than 1 + this times  |         |
+    |                    | the mean (at a neighbour rebuild)              |         |
 
     Other `<name>Coeffs` sub-dictionaries (scotchCoeffs, ...) are allowed and
     ignored, as OpenFOAM's dictionaries carry them.
@@ -57,6 +60,9 @@ struct Decomposition {
 /// Fit the dictionary's method to `points` and assign them. A domain left without points is an
 /// InputError at the dictionary's numberOfSubdomains, naming the domain, the counts and the method.
 Decomposition decompose(const Dictionary& decomposeParDict, const std::vector<Vec3>& points);
+
+/// maxImbalance of a decomposeParDict (default 0.1).
+inline double maxImbalance(const Dictionary& d) { return d.getOrDefault<double>("maxImbalance", 0.1); }
 
 /// numberOfSubdomains of a decomposeParDict (>= 1), with its keywords checked.
 int numberOfSubdomains(const Dictionary& decomposeParDict);

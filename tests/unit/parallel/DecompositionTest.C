@@ -139,6 +139,8 @@ TEST(Decomposition, ErrorsNameTheKeyword) {
               std::string::npos);
     EXPECT_EQ(message("numberOfSubdomains 2; method recursiveBisection; scotchCoeffs { } simpleCoeffs { n (2 1 1); }"),
               "no error"); // other methods' coefficients are OpenFOAM's usual company
+    EXPECT_NE(message("numberOfSubdomains 2; method recursiveBisection; maxImbalance 0;").find("positive"),
+              std::string::npos);
     EXPECT_NE(message("numberOfSubdomains 200; method recursiveBisection;").find("without particles"),
               std::string::npos); // more subdomains than particles
 }

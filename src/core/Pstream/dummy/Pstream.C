@@ -28,6 +28,7 @@ bool any(bool v) { return v; }
 void sum(std::vector<double>&) {}
 void sum(std::vector<long>&) {}
 std::vector<double> allGather(const std::vector<double>& v) { return v; }
+std::vector<double> allGatherv(const std::vector<double>& v) { return v; }
 void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) {
     recv.assign(1, {});
     if (!send.empty()) recv[0] = send[0];

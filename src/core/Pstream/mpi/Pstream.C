@@ -79,6 +79,17 @@ std::vector<double> allGather(const std::vector<double>& v) {
                   MPI_COMM_WORLD);
     return all;
 }
+std::vector<double> allGatherv(const std::vector<double>& v) {
+    if (!started) return v;
+    Timed t;
+    int n = static_cast<int>(v.size());
+    std::vector<int> counts(np), displs(np, 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int r = 1; r < np; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+    std::vector<double> all(displs.back() + counts.back());
+    MPI_Allgatherv(v.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+    return all;
+}
 void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) {
     if (!started) {
         recv.assign(1, send.empty() ? std::vector<char>{} : send[0]);
