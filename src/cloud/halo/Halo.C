@@ -174,7 +174,9 @@ void Halo::refresh(ParticleFields& f) const {
         out[r].reserve(send_[r].size() * sizeof(State));
         for (int i : send_[r]) put(out[r], stateOf(f, i));
     }
-    Pstream::exchange(out, in);
+    in.assign(np, {});
+    for (int r = 0; r < np; ++r) in[r].resize(recvCount_[r] * sizeof(State)); // (the counts of the build)
+    Pstream::exchangeSized(out, in);
     for (int r = 0; r < np; ++r) {
         if (in[r].size() != recvCount_[r] * sizeof(State))
             throw RunError("halo refresh: process " + std::to_string(r) + " sent " + std::to_string(in[r].size()) +
@@ -190,7 +192,9 @@ template <class T> void Halo::refreshField(const ParticleFields& f, std::vector<
     std::vector<std::vector<char>> out(np), in;
     for (int r = 0; r < np; ++r)
         for (int i : send_[r]) put(out[r], v[i]);
-    Pstream::exchange(out, in);
+    in.assign(np, {});
+    for (int r = 0; r < np; ++r) in[r].resize(recvCount_[r] * sizeof(T));
+    Pstream::exchangeSized(out, in);
     if (v.size() < f.imagesBegin()) v.resize(f.imagesBegin());
     for (int r = 0; r < np; ++r) {
         std::size_t at = 0;

@@ -16,7 +16,8 @@ Description
               (ParticleFields [haloBegin(), imagesBegin()));
     refresh   at every rate evaluation the same particles' state again
               (position, velocity, density, stress, rates), into the same
-              places; refreshField does it for one per-particle array.
+              places, talking only to the processes of the build at its sizes;
+              refreshField does it for one per-particle array.
 
     Wall particles are not exchanged: every process holds all of them (their
     partners are made from the soil particle next to them, BoundaryModel.H),

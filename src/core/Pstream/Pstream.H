@@ -55,6 +55,9 @@ std::vector<double> allGatherv(const std::vector<double>& v);
 /// Byte buffers; send.size() == nProcs(). Only ranks with a non-empty buffer either way talk
 /// (counts are exchanged first).
 void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv);
+/// The same where each rank knows what it receives: recv[r] already has the size rank r sends
+/// (a halo refresh: the counts of the last rebuild). Only those ranks talk; no count exchange.
+void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv);
 
 void barrier();
 

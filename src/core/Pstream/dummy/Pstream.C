@@ -33,6 +33,9 @@ void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vecto
     recv.assign(1, {});
     if (!send.empty()) recv[0] = send[0];
 }
+void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) {
+    exchange(send, recv);
+}
 void barrier() {}
 double commSeconds() { return 0; }
 

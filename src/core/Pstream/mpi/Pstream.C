@@ -114,6 +114,25 @@ void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vecto
         }
     MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
 }
+void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) {
+    if (!started) {
+        recv.assign(1, send.empty() ? std::vector<char>{} : send[0]);
+        return;
+    }
+    Timed t;
+    std::vector<MPI_Request> req;
+    for (int r = 0; r < np; ++r)
+        if (!recv[r].empty()) {
+            req.emplace_back();
+            MPI_Irecv(recv[r].data(), static_cast<int>(recv[r].size()), MPI_BYTE, r, 8, MPI_COMM_WORLD, &req.back());
+        }
+    for (int r = 0; r < np; ++r)
+        if (!send[r].empty()) {
+            req.emplace_back();
+            MPI_Isend(send[r].data(), static_cast<int>(send[r].size()), MPI_BYTE, r, 8, MPI_COMM_WORLD, &req.back());
+        }
+    MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+}
 void barrier() {
     if (started) MPI_Barrier(MPI_COMM_WORLD);
 }
