@@ -4,8 +4,9 @@
 # velocities reconstructed; they differ only in the order of the sums, where a partner on another
 # process comes after the walls: stated tolerance 1e-9 m and 1e-6 m/s); the same 2-process run again
 # bit for bit; 2 processes x 2 threads bit for bit as 2 x 1; a run whose cuts are refitted as the
-# shares drift (maxImbalance); kickDriftKick on 3 processes (more than the cores) against its serial
-# run; a decomposed case restarted from its latest time; and the
+# shares drift (maxImbalance); SIGTERM (the same time written by every process); kickDriftKick on 3
+# processes (more than the cores) against its serial run; a decomposed case restarted from its
+# latest time; and the
 # errors: a process count that is not the case's, -parallel without processor folders.
 set -u
 . "$(dirname "$0")/caseTools.bash"
@@ -105,6 +106,21 @@ mpi 2 "$r" || fail "restart: second part"
 grep -q "starting from 0.1" "$r/log.parallel" || fail "the restart did not start from 0.1"
 echo "restarted at 0.1 against the 2-process run straight through:"
 compare "$p" "$r" 0.2 || fail "the restarted run differs"
+
+# SIGTERM to mpirun: every process writes the same time and stops (the signal is reduced)
+g=$(copy signal)
+decompose "$g" 2 recursiveBisection
+setEntry "$g/system/controlDict" endTime 10
+(cd "$g" && LD_LIBRARY_PATH="$SGF_BUILD_DIR/openmpi:$SGF_BUILD_DIR:${LD_LIBRARY_PATH:-}" \
+    exec mpirun --oversubscribe -np 2 sphGeoFoam -parallel > log.parallel 2>&1) &
+pid=$!
+for _ in $(seq 1 60); do [ -d "$g/processor1/0.1" ] && break; sleep 0.5; done
+kill -TERM $pid; wait $pid
+grep -q "Signal received" "$g/log.parallel" || { tail "$g/log.parallel"; fail "SIGTERM: no 'Signal received'"; }
+l0=$(ls "$g/processor0" | grep -v constant | sort -g | tail -1); l1=$(ls "$g/processor1" | grep -v constant | sort -g | tail -1)
+[ "$l0" = "$l1" ] && [ "$l0" != 0.1 ] && [ -f "$g/processor1/$l1/uniform/time" ] \
+    || fail "SIGTERM: the processes' latest times differ ($l0, $l1) or none was written"
+echo "SIGTERM: both processes wrote time $l0 and stopped"
 
 # kickDriftKick on 3 processes (oversubscribed), simple cuts
 k=$(copy kdkSerial)

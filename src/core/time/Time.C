@@ -1,4 +1,5 @@
 #include "core/time/Time.H"
+#include "core/Pstream/Pstream.H"
 #include "core/time/TimeFolders.H"
 
 #include <chrono>
@@ -268,7 +269,8 @@ void Time::increment() {
     case WriteControl::clockTime:
     case WriteControl::cpuTime: {
         const double e = writeControl_ == WriteControl::clockTime ? elapsedClock() : elapsedCpu();
-        const long slot = static_cast<long>(std::floor(e / writeInterval_));
+        long slot = static_cast<long>(std::floor(e / writeInterval_));
+        if (Pstream::parallel()) slot = static_cast<long>(Pstream::max(static_cast<double>(slot))); // (one clock)
         if (slot > lastWriteSlot_) {
             writeTime_ = true;
             lastWriteSlot_ = slot;
@@ -276,7 +278,8 @@ void Time::increment() {
         break;
     }
     }
-    if (signalled()) requestStop(true);
+    // a parallel run's processes stop at the same step, whichever of them the signal reached first
+    if (Pstream::any(signalled())) requestStop(true);
     if (stopAt_ == StopAt::nextWrite && writeTime_) stopNow_ = true;
     if (stopNow_ && stopWrite_) writeTime_ = true;
     if (reachedEnd()) writeTime_ = true; // always write the end
@@ -297,11 +300,12 @@ void Time::requestStop(bool write) {
 bool Time::readIfModified() {
     if (!runTimeModifiable_) return false;
     const double t = wallNow();
-    if (t - lastCheck_ < 0.5) return false;
+    // (a parallel run's processes look and re-read at the same step: any() of their own clocks)
+    if (!Pstream::any(t - lastCheck_ >= 0.5)) return false;
     lastCheck_ = t;
     std::error_code ec;
     auto stamp = fs::last_write_time(controlDictPath(), ec);
-    if (ec || stamp == controlDictStamp_) return false;
+    if (!Pstream::any(!ec && stamp != controlDictStamp_)) return false;
     const Time before = *this; // a bad edit keeps every old setting, not some of them
     try {
         read();
