@@ -84,10 +84,6 @@ ListRecords ListRecords::parse(std::string contents, const std::string& name) {
     return L;
 }
 
-std::string ListRecords::element(std::size_t k) const {
-    return buf_.substr(elements_.at(k).first, elements_[k].second - elements_[k].first);
-}
-
 std::string ListRecords::head(std::size_t n) const {
     return buf_.substr(0, countBegin_) + std::to_string(n) + buf_.substr(countEnd_, elementsBegin_ - countEnd_);
 }

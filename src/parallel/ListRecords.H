@@ -41,8 +41,6 @@ public:
 
     std::size_t size() const { return elements_.size(); }
     const std::string& className() const { return className_; }
-    /// Element k's bytes (for binary positions including its `(`, `)` and newline).
-    std::string element(std::size_t k) const;
 
     /// A file with the elements `pick` of this one, in that order: the same header, the new count.
     std::string assemble(const std::vector<std::size_t>& pick) const;

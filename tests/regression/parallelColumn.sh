@@ -38,7 +38,7 @@ compare() {  # compare SERIAL PARALLEL TIME: reconstruct PARALLEL's TIME, positi
     (cd "$2" && rm -rf "$3" && reconstructParticles -time "$3" > log.reconstruct 2>&1) || fail "reconstructParticles"
     /usr/bin/python3 - "$1/$3/lagrangian/soil" "$2/$3/lagrangian/soil" <<'EOF'
 import struct, sys
-def read(f, n3=True):
+def read(f):
     s = open(f, "rb").read()
     i = s.index(b"\n(", s.index(b"}"))
     n = int(s[:i].split()[-1])

@@ -178,9 +178,6 @@ void Halo::refresh(ParticleFields& f) const {
     for (int r = 0; r < np; ++r) in[r].resize(recvCount_[r] * sizeof(State)); // (the counts of the build)
     Pstream::exchangeSized(out, in);
     for (int r = 0; r < np; ++r) {
-        if (in[r].size() != recvCount_[r] * sizeof(State))
-            throw RunError("halo refresh: process " + std::to_string(r) + " sent " + std::to_string(in[r].size()) +
-                           " bytes, expected " + std::to_string(recvCount_[r] * sizeof(State)));
         std::size_t at = 0;
         for (std::size_t k = 0; k < recvCount_[r]; ++k) setState(f, recvBegin_[r] + k, take<State>(in[r], at));
     }
@@ -198,16 +195,10 @@ template <class T> void Halo::refreshField(const ParticleFields& f, std::vector<
     if (v.size() < f.imagesBegin()) v.resize(f.imagesBegin());
     for (int r = 0; r < np; ++r) {
         std::size_t at = 0;
-        for (std::size_t k = 0; k < recvCount_[r] && at < in[r].size(); ++k) v[recvBegin_[r] + k] = take<T>(in[r], at);
+        for (std::size_t k = 0; k < recvCount_[r]; ++k) v[recvBegin_[r] + k] = take<T>(in[r], at);
     }
 }
 template void Halo::refreshField(const ParticleFields&, std::vector<double>&) const;
 template void Halo::refreshField(const ParticleFields&, std::vector<SymmTensor>&) const;
-
-std::size_t Halo::nSent() const {
-    std::size_t n = 0;
-    for (const auto& s : send_) n += s.size();
-    return n;
-}
 
 } // namespace sgf

@@ -50,7 +50,6 @@ public:
     /// One per-particle array's halo values from their owners (size >= f.imagesBegin()).
     template <class T> void refreshField(const ParticleFields& f, std::vector<T>& v) const;
 
-    std::size_t nSent() const; ///< halo particles this process sends (all processes)
     std::size_t nReceived() const { return nReceived_; }
 
 private:

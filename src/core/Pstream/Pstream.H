@@ -12,7 +12,7 @@ Description
     threaded build keeps its speed.
 
     Collective calls (every rank must make them, in the same order):
-    reductions, exchange, gather, barrier.
+    reductions, exchanges, gathers.
 
 Usage
     sgf::Pstream::init(argc, argv, args.found("parallel"));
@@ -58,8 +58,6 @@ void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vecto
 /// The same where each rank knows what it receives: recv[r] already has the size rank r sends
 /// (a halo refresh: the counts of the last rebuild). Only those ranks talk; no count exchange.
 void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv);
-
-void barrier();
 
 /// Seconds spent in exchange() and the reductions so far (the halo and migration cost).
 double commSeconds();

@@ -36,7 +36,6 @@ void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vecto
 void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) {
     exchange(send, recv);
 }
-void barrier() {}
 double commSeconds() { return 0; }
 
 } // namespace Pstream

@@ -133,9 +133,6 @@ void exchangeSized(const std::vector<std::vector<char>>& send, std::vector<std::
         }
     MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
 }
-void barrier() {
-    if (started) MPI_Barrier(MPI_COMM_WORLD);
-}
 double commSeconds() { return commTime; }
 
 } // namespace Pstream
